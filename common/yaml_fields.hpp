@@ -1,0 +1,55 @@
+#pragma once
+// Reading settings from YAML with a unit, a range and a default each, and errors that name the
+// file and the field. Every settings loader goes through these helpers.
+
+#include <yaml-cpp/yaml.h>
+
+#include <string>
+
+#include "common/input_error.hpp"
+
+namespace pe {
+
+// A YAML mapping together with where it came from, for error messages ("arena.yaml: robots[0].x_m").
+class YamlView {
+ public:
+  YamlView(YAML::Node node, std::string file, std::string path = "")
+      : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+  // Loads a file; throws InputError naming it when missing or not valid YAML.
+  static YamlView LoadFile(const std::string& file);
+
+  bool Has(const std::string& key) const;
+  YamlView Child(const std::string& key) const;  // required mapping
+  YamlView Element(std::size_t i) const;         // sequence element
+  std::size_t Size() const;                      // sequence length
+  bool IsSequence() const { return node_.IsSequence(); }
+  bool IsMap() const { return node_.IsMap(); }
+
+  // Required fields.
+  double Double(const std::string& key, double min, double max) const;
+  int Int(const std::string& key, int min, int max) const;
+  std::string String(const std::string& key) const;
+  bool Bool(const std::string& key) const;
+  // Optional fields: the default when absent; a present field must still be valid.
+  double Double(const std::string& key, double min, double max, double fallback) const;
+  int Int(const std::string& key, int min, int max, int fallback) const;
+  std::string String(const std::string& key, const std::string& fallback) const;
+  bool Bool(const std::string& key, bool fallback) const;
+
+  // "file: path.key" for messages.
+  std::string Where(const std::string& key = "") const;
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const;
+
+  const YAML::Node& node() const { return node_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  YAML::Node Field(const std::string& key) const;
+
+  YAML::Node node_;
+  std::string file_;
+  std::string path_;
+};
+
+}  // namespace pe
