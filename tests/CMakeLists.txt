@@ -17,6 +17,12 @@ function(pe_add_gtest name)
     PROPERTIES TIMEOUT ${ARG_TIMEOUT} LABELS "${ARG_LABELS}")
 endfunction()
 
+# Process and LCM-URL helpers for tests that start real commands.
+add_library(pe_test_support STATIC support/process.cpp)
+target_include_directories(pe_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(pe_test_support PRIVATE
+  PE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+
 foreach(area common simulator agent planner behaviour tools integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})

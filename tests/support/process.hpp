@@ -1,0 +1,63 @@
+#pragma once
+// Test support: start a real process with a bounded life, and give each test its own LCM URL.
+// A Process that goes out of scope is killed (SIGTERM, then SIGKILL), so no test leaves one behind.
+
+#include <sys/types.h>
+
+#include <chrono>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pe::test {
+
+class Process {
+ public:
+  // Starts argv[0] (a path) with its stdout and stderr captured to files in a temporary folder.
+  explicit Process(std::vector<std::string> argv);
+  ~Process();
+  Process(const Process&) = delete;
+  Process& operator=(const Process&) = delete;
+
+  pid_t pid() const { return pid_; }
+  // Waits up to `timeout` for the exit; returns the exit code (128 + signal when killed), or
+  // nullopt on timeout (the process keeps running).
+  std::optional<int> Wait(std::chrono::milliseconds timeout);
+  bool Running();
+  void Signal(int sig);
+  // Ends the process: SIGTERM, then SIGKILL after `grace`. Returns its exit code.
+  int Stop(std::chrono::milliseconds grace = std::chrono::milliseconds(2000));
+
+  std::string Stdout() const;
+  std::string Stderr() const;
+  // The last non-empty line of stdout.
+  std::string LastStdoutLine() const;
+
+ private:
+  pid_t pid_ = -1;
+  std::optional<int> exit_code_;
+  std::string out_path_;
+  std::string err_path_;
+};
+
+// Runs a command to completion with a bounded wait; fails the test (and kills it) on timeout.
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+RunResult Run(std::vector<std::string> argv,
+              std::chrono::milliseconds timeout = std::chrono::seconds(30));
+
+// An LCM URL no other running test uses: its own UDP port (from the process id and a counter),
+// ttl=0 so that nothing leaves the machine.
+std::string UniqueLcmUrl();
+
+// Path of a built command in the build tree's bin/ folder.
+std::string BinPath(const std::string& command);
+// Path of a file in the source tree.
+std::string SourcePath(const std::string& relative);
+// A fresh temporary folder for this test.
+std::string TempDir();
+
+}  // namespace pe::test
