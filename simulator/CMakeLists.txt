@@ -1,1 +1,1 @@
-# simulator: see README
+# pe_sim: the world, physics, sensors, clocks and the LCM bridge.
