@@ -5,9 +5,12 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "tools/launch/child_process.hpp"
 
 namespace pe::test {
 
@@ -15,11 +18,8 @@ class Process {
  public:
   // Starts argv[0] (a path) with its stdout and stderr captured to files in a temporary folder.
   explicit Process(std::vector<std::string> argv);
-  ~Process();
-  Process(const Process&) = delete;
-  Process& operator=(const Process&) = delete;
 
-  pid_t pid() const { return pid_; }
+  pid_t pid() const { return child_->pid(); }
   // Waits up to `timeout` for the exit; returns the exit code (128 + signal when killed), or
   // nullopt on timeout (the process keeps running).
   std::optional<int> Wait(std::chrono::milliseconds timeout);
@@ -34,10 +34,9 @@ class Process {
   std::string LastStdoutLine() const;
 
  private:
-  pid_t pid_ = -1;
-  std::optional<int> exit_code_;
   std::string out_path_;
   std::string err_path_;
+  std::unique_ptr<launch::ChildProcess> child_;
 };
 
 // Runs a command to completion with a bounded wait; fails the test (and kills it) on timeout.

@@ -1,0 +1,4 @@
+# pe_launch: starting and ending child processes, writing agent configurations from a scenario,
+# and running one episode (pe_sim + agents [+ lcm-logger]) on an LCM URL of its own.
+add_library(pe_launch STATIC child_process.cpp)
+target_include_directories(pe_launch PUBLIC ${PROJECT_SOURCE_DIR})

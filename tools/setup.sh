@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine and builds the project: installs the Debian packages the build
+# needs, makes sure LCM's multicast has a route, configures and builds into build/.
+# Usage: tools/setup.sh [--sanitize]   (as root, or with sudo available)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+
+PACKAGES=(build-essential cmake pkg-config git
+  liblcm-dev liblcm-bin libglib2.0-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
+  libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev
+  libopencv-videoio-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev iproute2)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "setup: installing ${missing[*]}"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+# LCM multicasts on 239.255.76.67; without a route to it (no default route) every process fails
+# to open its socket (DESIGN.md section 8).
+if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
+  echo "setup: adding a multicast route on lo"
+  $SUDO ip link set lo multicast on
+  $SUDO ip route add 224.0.0.0/4 dev lo
+fi
+
+build_dir=build
+cmake_args=(-DCMAKE_BUILD_TYPE=Release)
+if [ "${1:-}" = "--sanitize" ]; then
+  build_dir=build-asan
+  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPE_SANITIZE=ON -DPE_BUILD_BENCHMARKS=OFF)
+fi
+cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null
+cmake --build "$build_dir" -j "$(nproc)"
