@@ -3,3 +3,13 @@
 add_library(pe_common STATIC geometry.cpp grid.cpp rle.cpp yaml_fields.cpp)
 target_include_directories(pe_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pe_common PUBLIC Eigen3::Eigen yaml-cpp)
+
+# Scenario files (no OpenCV): pe_sim, the launcher and the agent-config writer read them.
+target_sources(pe_common PRIVATE scenario.cpp)
+
+# pe_mapio: map pictures + YAML -> OccupancyGrid. Needs OpenCV, so it is kept out of pe_common
+# (the agent must not need OpenCV).
+pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
+add_library(pe_mapio STATIC map_io.cpp)
+target_link_libraries(pe_mapio PUBLIC pe_common opencv::core opencv::imgproc opencv::imgcodecs
+  PRIVATE PkgConfig::GLIB)

@@ -1,0 +1,208 @@
+#include "common/scenario.hpp"
+
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "common/input_error.hpp"
+#include "common/yaml_fields.hpp"
+
+namespace pe {
+namespace {
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::array<double, 3> ReadTriple(const YamlView& v, const std::string& key, double min, double max,
+                                 const std::array<double, 3>& fallback) {
+  if (!v.Has(key)) return fallback;
+  const YAML::Node n = v.node()[key];
+  if (!n.IsSequence() || n.size() != 3) v.Fail(key, "expected a list of three numbers");
+  std::array<double, 3> out{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    double d = 0.0;
+    try {
+      d = n[i].as<double>();
+    } catch (const YAML::Exception&) {
+      v.Fail(key, "expected numbers, got '" + n[i].Scalar() + "'");
+    }
+    if (!std::isfinite(d) || d < min || d > max) {
+      std::ostringstream m;
+      m << "value " << d << " is outside [" << min << ", " << max << "]";
+      v.Fail(key, m.str());
+    }
+    out[i] = d;
+  }
+  return out;
+}
+
+std::uint64_t ReadSeed(const YamlView& v) {
+  if (!v.Has("seed")) return 1;
+  const YAML::Node n = v.node()["seed"];
+  long long s = 0;
+  try {
+    if (!n.IsScalar()) v.Fail("seed", "expected an integer");
+    s = n.as<long long>();
+  } catch (const YAML::Exception&) {
+    v.Fail("seed", "expected an integer, got '" + n.Scalar() + "'");
+  }
+  if (s < 0) v.Fail("seed", "must not be negative");
+  return static_cast<std::uint64_t>(s);
+}
+
+RobotSpec ReadRobot(const YamlView& r, std::set<std::string>& ids) {
+  RobotSpec spec;
+  if (!r.IsMap()) r.Fail("", "expected a mapping");
+  spec.id = r.String("id");
+  static const std::regex kIdPattern("^[A-Z0-9]{1,16}$");
+  if (!std::regex_match(spec.id, kIdPattern)) {
+    r.Fail("id", "'" + spec.id + "' must be 1..16 upper-case letters or digits");
+  }
+  if (!ids.insert(spec.id).second) r.Fail("id", "duplicate robot id '" + spec.id + "'");
+  const std::string role = r.String("role");
+  if (role == "pursuer") {
+    spec.role = Role::kPursuer;
+  } else if (role == "evader") {
+    spec.role = Role::kEvader;
+  } else {
+    r.Fail("role", "unknown role '" + role + "' (expected pursuer or evader)");
+  }
+  const YamlView start = r.Child("start");
+  constexpr double kBig = 1e6;
+  spec.start.x = start.Double("x_m", -kBig, kBig);
+  spec.start.y = start.Double("y_m", -kBig, kBig);
+  spec.start.theta = WrapAngle(DegToRad(start.Double("theta_deg", -360.0, 360.0, 0.0)));
+  spec.shape.length_m = r.Double("length_m", 0.01, 10.0, 18.0 * kMetresPerInch);
+  spec.shape.base_m = r.Double("base_m", 0.01, 10.0, 12.0 * kMetresPerInch);
+  spec.max_wheel_speed_mps = r.Double("max_wheel_speed_mps", 0.001, 100.0, 30.0 * kMetresPerInch);
+  return spec;
+}
+
+}  // namespace
+
+const char* RoleName(Role role) { return role == Role::kPursuer ? "pursuer" : "evader"; }
+
+int Scenario::pursuer_index() const {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].role == Role::kPursuer) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Scenario::first_evader_index() const {
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    if (robots[i].role == Role::kEvader) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  const YamlView y = YamlView::LoadFile(path);
+  Scenario s;
+  s.path = path;
+  s.text = ReadText(path);
+  const std::string map = y.String("map");
+  if (map.empty()) y.Fail("map", "must name a map YAML file");
+  std::filesystem::path map_path(map);
+  if (map_path.is_relative()) map_path = std::filesystem::path(path).parent_path() / map_path;
+  s.map_path = map_path.lexically_normal().string();
+  s.seed = ReadSeed(y);
+  s.tick_hz = y.Double("tick_hz", 1.0, 1000.0, 20.0);
+  s.physics_substeps = y.Int("physics_substeps", 1, 100, 4);
+  s.time_limit_s = y.Double("time_limit_s", 0.1, 86400.0, 120.0);
+
+  const YamlView goal = y.Child("goal");
+  s.goal.position = Vec2(goal.Double("x_m", -1e6, 1e6), goal.Double("y_m", -1e6, 1e6));
+  s.goal.radius_m = goal.Double("radius_m", 0.001, 100.0, 12.0 * kMetresPerInch);
+
+  if (y.Has("sensors")) {
+    const YamlView sv = y.Child("sensors");
+    if (!sv.IsMap()) y.Fail("sensors", "expected a mapping");
+    const std::array<double, 3> deg =
+        ReadTriple(sv, "range_angles_deg", -180.0, 180.0, {0.0, 45.0, -45.0});
+    for (int i = 0; i < 3; ++i) s.sensors.range_angles_rad[i] = DegToRad(deg[i]);
+    s.sensors.range_max_m = ReadTriple(sv, "range_max_m", 1e-6, 100.0, s.sensors.range_max_m);
+    s.sensors.vision_fov_rad = DegToRad(sv.Double("vision_fov_deg", 1.0, 360.0, 360.0));
+    s.sensors.vision_rays = sv.Int("vision_rays", 1, 4096, 180);
+    s.sensors.vision_range_m = sv.Double("vision_range_m", 0.01, 1000.0, 240.0 * kMetresPerInch);
+  }
+
+  const YamlView robots = y.Child("robots");
+  if (!robots.IsSequence() || robots.Size() == 0) y.Fail("robots", "expected a non-empty list");
+  std::set<std::string> ids;
+  int pursuers = 0;
+  int evaders = 0;
+  for (std::size_t i = 0; i < robots.Size(); ++i) {
+    s.robots.push_back(ReadRobot(robots.Element(i), ids));
+    (s.robots.back().role == Role::kPursuer ? pursuers : evaders)++;
+  }
+  if (pursuers != 1) {
+    y.Fail("robots", "expected exactly one pursuer, found " + std::to_string(pursuers));
+  }
+  if (evaders < 1) y.Fail("robots", "expected at least one evader, found none");
+  return s;
+}
+
+void CheckScenarioOnMap(const Scenario& s, const OccupancyGrid& grid) {
+  const auto where = [&](std::size_t i, const std::string& field) {
+    std::ostringstream w;
+    w << s.path << ": robots[" << i << "]." << field << ": ";
+    return w.str();
+  };
+  if (!grid.ContainsWorld(s.goal.position)) {
+    std::ostringstream m;
+    m << s.path << ": goal: (" << s.goal.position.x() << ", " << s.goal.position.y()
+      << ") is outside the map (" << grid.width_m() << " x " << grid.height_m() << " m)";
+    throw InputError(m.str());
+  }
+  std::vector<Triangle> footprints;
+  for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    const RobotSpec& r = s.robots[i];
+    if (!grid.ContainsWorld(r.start.position())) {
+      std::ostringstream m;
+      m << where(i, "start") << "(" << r.start.x << ", " << r.start.y << ") is outside the map";
+      throw InputError(m.str());
+    }
+    const Triangle tri = TriangleVertices(r.start, r.shape);
+    if (TriangleHitsOccupied(grid, tri)) {
+      // Name the first obstacle cell the footprint touches.
+      Vec2 at = r.start.position();
+      const double res = grid.resolution_m();
+      const double reach = r.shape.circumradius_m();
+      const CellIndex c0 = grid.WorldToCell(at - Vec2(reach, reach));
+      const CellIndex c1 = grid.WorldToCell(at + Vec2(reach, reach));
+      bool found = false;
+      for (int iy = c0.y; iy <= c1.y && !found; ++iy) {
+        for (int ix = c0.x; ix <= c1.x && !found; ++ix) {
+          if (!grid.IsOccupied(ix, iy)) continue;
+          const Vec2 lo(grid.origin().x() + ix * res, grid.origin().y() + iy * res);
+          if (TriangleIntersectsBox(tri, lo, lo + Vec2(res, res))) {
+            at = grid.CellCenter(ix, iy);
+            found = true;
+          }
+        }
+      }
+      std::ostringstream m;
+      m.precision(3);
+      m << std::fixed << where(i, "start") << "the robot's footprint overlaps an obstacle at ("
+        << at.x() << ", " << at.y() << ")";
+      throw InputError(m.str());
+    }
+    for (std::size_t j = 0; j < footprints.size(); ++j) {
+      if (TrianglesIntersect(tri, footprints[j])) {
+        throw InputError(where(i, "start") + "the robot's footprint overlaps robot " +
+                         s.robots[j].id + "'s");
+      }
+    }
+    footprints.push_back(tri);
+  }
+}
+
+}  // namespace pe
