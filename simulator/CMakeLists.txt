@@ -1,1 +1,11 @@
 # pe_sim: the world, physics, sensors, clocks and the LCM bridge.
+# pe_simcore holds everything but the LCM bridge and main(), for tests and benchmarks.
+add_library(pe_simcore STATIC kinematics.cpp collision.cpp world.cpp ray_hits.cpp
+  range_sensors.cpp vision.cpp episode.cpp simulation.cpp link.cpp lockstep_clock.cpp
+  realtime_clock.cpp)
+target_link_libraries(pe_simcore PUBLIC pe_common pe_lcmtypes)
+
+add_executable(pe_sim main.cpp lcm_bridge.cpp)
+target_link_libraries(pe_sim PRIVATE pe_simcore pe_mapio pe_lcmtypes CLI11::CLI11)
+target_compile_definitions(pe_sim PRIVATE PE_GIT_COMMIT="${PE_GIT_COMMIT}")
+install(TARGETS pe_sim RUNTIME DESTINATION bin)

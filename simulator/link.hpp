@@ -1,0 +1,66 @@
+#pragma once
+// The simulator's side of the frame/command exchange, shared by both clocks: sends frames with
+// the test fault options (drop, duplicate), and validates received commands (nonce, NaN/inf,
+// range) with counters.
+
+#include <cstdint>
+#include <optional>
+#include <random>
+
+#include "simulator/bus.hpp"
+#include "simulator/kinematics.hpp"
+#include "simulator/simulation.hpp"
+
+namespace pe::sim {
+
+// Test options (pe_sim --test-*): probabilities in [0, 1], seeded from the episode seed.
+struct FaultOptions {
+  double drop_frames_p = 0.0;
+  double drop_commands_p = 0.0;
+  double duplicate_frames_p = 0.0;
+};
+
+class Link {
+ public:
+  Link(Bus& bus, std::int64_t nonce, const FaultOptions& faults, std::uint64_t seed);
+
+  // Publishes a frame (maybe dropped or duplicated by the test options); counts it.
+  void SendFrame(int robot, const pe::sensor_frame_t& frame, bool resend);
+  // Validates a command: null (undecodable), another nonce, NaN or inf → rejected (nullopt,
+  // counted); a command dropped by --test-drop-commands → nullopt, not counted as rejected;
+  // finite out-of-range speeds are clamped to [-1, 1] and counted.
+  std::optional<WheelCommand> Accept(const pe::motor_command_t* msg);
+  // A command that was valid but for the wrong tick.
+  void Reject() { ++counters_.commands_rejected; }
+  void CountAccepted() { ++counters_.commands_received; }
+
+  Bus& bus() { return bus_; }
+  const LinkCounters& counters() const { return counters_; }
+
+ private:
+  bool Chance(double p);
+
+  Bus& bus_;
+  const std::int64_t nonce_;
+  const FaultOptions faults_;
+  std::mt19937_64 rng_;
+  LinkCounters counters_;
+};
+
+}  // namespace pe::sim
+
+namespace pe::sim {
+
+// After a step: TRUTH every tick, EPISODE when a whole simulated second has passed. Scratch
+// messages are reused to keep the tick allocation-free.
+class TickReporter {
+ public:
+  void AfterStep(const Simulation& sim, Link& link);
+
+ private:
+  pe::world_state_t truth_;
+  pe::episode_status_t status_;
+  std::int64_t last_second_ = 0;
+};
+
+}  // namespace pe::sim

@@ -1,0 +1,91 @@
+#include "simulator/lockstep_clock.hpp"
+
+#include <algorithm>
+#include <sstream>
+
+namespace pe::sim {
+
+void RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings) {
+  using Clock = std::chrono::steady_clock;
+  const auto to_dur = [](double s) {
+    return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
+  };
+  const int n = sim.world().num_robots();
+  const auto nu = static_cast<std::size_t>(n);
+  std::vector<pe::sensor_frame_t> frames(nu);
+  std::vector<WheelCommand> commands(nu);
+  std::vector<char> answered(nu, 0);
+  std::vector<Clock::time_point> last_sent(nu);
+  int pending = 0;
+  std::int64_t tick = 0;
+
+  link.bus().SetCommandHandler([&](int robot, const pe::motor_command_t* msg) {
+    const std::optional<WheelCommand> cmd = link.Accept(msg);
+    if (!cmd) return;
+    const auto r = static_cast<std::size_t>(robot);
+    if (msg->tick != tick) {
+      // A late answer to an earlier tick (after a resend) is expected; anything else is wrong.
+      if (msg->tick > tick || msg->tick < tick - 1) link.Reject();
+      return;
+    }
+    if (answered[r]) return;  // duplicate answer for this tick
+    answered[r] = 1;
+    commands[r] = *cmd;
+    --pending;
+    link.CountAccepted();
+  });
+
+  TickReporter reporter;
+  const auto resend = to_dur(settings.resend_s);
+  while (!sim.state().over()) {
+    tick = sim.tick();
+    const Clock::time_point start = Clock::now();
+    const auto limit = to_dur(tick == 0 ? settings.startup_timeout_s : settings.silence_timeout_s);
+    for (std::size_t r = 0; r < nu; ++r) {
+      sim.FillFrame(static_cast<int>(r), frames[r]);
+      answered[r] = 0;
+      link.SendFrame(static_cast<int>(r), frames[r], false);
+      last_sent[r] = start;
+    }
+    pending = n;
+    bool stop = false;
+    while (pending > 0) {
+      Clock::time_point now = Clock::now();
+      if (now - start >= limit) {
+        std::ostringstream why;
+        why << "robot";
+        for (std::size_t r = 0; r < nu; ++r) {
+          if (!answered[r]) why << " " << sim.world().scenario().robots[r].id;
+        }
+        why << " silent for " << std::chrono::duration<double>(now - start).count()
+            << " s (no command for tick " << tick << ")";
+        sim.Abort(why.str());
+        break;
+      }
+      Clock::time_point wake = start + limit;
+      for (std::size_t r = 0; r < nu; ++r) {
+        if (answered[r]) continue;
+        if (now - last_sent[r] >= resend) {
+          link.SendFrame(static_cast<int>(r), frames[r], true);
+          last_sent[r] = now;
+        }
+        wake = std::min(wake, last_sent[r] + resend);
+      }
+      const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(wake - now);
+      if (!link.bus().Poll(std::max(wait, std::chrono::microseconds(0)))) {
+        stop = true;
+        break;
+      }
+    }
+    if (stop) {
+      sim.Abort("interrupted");
+      break;
+    }
+    if (sim.state().over()) break;
+    sim.Step(commands);
+    reporter.AfterStep(sim, link);
+  }
+  link.bus().SetCommandHandler(nullptr);
+}
+
+}  // namespace pe::sim

@@ -1,0 +1,20 @@
+#pragma once
+// Lockstep (DESIGN.md section 4): for every tick, one frame per robot, then wait until every robot
+// has answered with a command for that tick and this episode's nonce; resend unanswered frames
+// after `resend_s` of wall time; abort naming the silent robot after `silence_timeout_s`
+// (`startup_timeout_s` for tick 0, the start-up handshake). Waits block in the bus (no sleep).
+
+#include "simulator/link.hpp"
+
+namespace pe::sim {
+
+struct LockstepSettings {
+  double resend_s = 0.020;
+  double silence_timeout_s = 5.0;
+  double startup_timeout_s = 30.0;
+};
+
+// Runs until the episode is over (or a stop is requested: aborted, "interrupted").
+void RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings);
+
+}  // namespace pe::sim

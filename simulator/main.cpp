@@ -1,0 +1,203 @@
+// pe_sim: the simulator process. Loads a scenario and its map, runs one episode in lockstep or real
+// time over LCM, and prints one JSON line with the outcome as its last line on stdout.
+
+#include <signal.h>
+#include <sys/signalfd.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+#include <random>
+#include <sstream>
+
+#include "common/input_error.hpp"
+#include "common/map_io.hpp"
+#include "common/scenario.hpp"
+#include "simulator/lcm_bridge.hpp"
+#include "simulator/lockstep_clock.hpp"
+#include "simulator/realtime_clock.hpp"
+
+#ifndef PE_GIT_COMMIT
+#define PE_GIT_COMMIT "unknown"
+#endif
+
+namespace {
+
+constexpr int kExitAborted = 3;
+
+struct Options {
+  std::string scenario;
+  std::string mode = "realtime";
+  double speed = 1.0;
+  std::optional<std::uint64_t> seed;
+  std::optional<std::int64_t> nonce;
+  std::string lcm_url;
+  double resend_ms = 20.0;
+  double silence_timeout_s = 5.0;
+  double startup_timeout_s = 30.0;
+  double watchdog_s = 0.25;
+  pe::sim::FaultOptions faults;
+  bool quiet = false;
+};
+
+std::string JsonString(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::int64_t RandomNonce() {
+  std::random_device rd;
+  const std::uint64_t v = (static_cast<std::uint64_t>(rd()) << 32) ^ rd();
+  return static_cast<std::int64_t>(v & 0x7fffffffffffffffULL);
+}
+
+// SIGINT/SIGTERM arrive on a file descriptor that the bus waits on with the LCM socket, so that no
+// signal handler (and no global flag) is needed.
+int BlockStopSignals() {
+  sigset_t set;
+  sigemptyset(&set);
+  sigaddset(&set, SIGINT);
+  sigaddset(&set, SIGTERM);
+  sigprocmask(SIG_BLOCK, &set, nullptr);
+  return signalfd(-1, &set, SFD_CLOEXEC);
+}
+
+int Run(const Options& opt) {
+  pe::Scenario scenario = pe::LoadScenario(opt.scenario);
+  const pe::MapData map = pe::LoadMap(scenario.map_path);
+  pe::CheckScenarioOnMap(scenario, map.grid);
+  if (opt.seed) scenario.seed = *opt.seed;
+  const std::int64_t nonce = opt.nonce ? *opt.nonce : RandomNonce();
+
+  std::vector<std::string> ids;
+  for (const pe::RobotSpec& r : scenario.robots) ids.push_back(r.id);
+  const int stop_fd = BlockStopSignals();
+  pe::sim::LcmBridge bridge(opt.lcm_url, ids, stop_fd);
+  pe::sim::Simulation sim(scenario, map.grid, nonce);
+  pe::sim::Link link(bridge, nonce, opt.faults, scenario.seed);
+
+  pe::provenance_t prov;
+  prov.nonce = nonce;
+  prov.utime = 0;
+  prov.scenario_path = scenario.path;
+  prov.scenario_yaml = scenario.text;
+  prov.map_path = scenario.map_path;
+  prov.map_sha256 = map.image_sha256;
+  prov.git_commit = PE_GIT_COMMIT;
+  prov.seed = static_cast<std::int64_t>(scenario.seed);
+  prov.clock_mode = opt.mode;
+  bridge.PublishProvenance(prov);
+  if (!opt.quiet) {
+    std::cerr << "pe_sim: " << scenario.path << " (" << scenario.robots.size() << " robots, map "
+              << map.image_path << "), " << opt.mode << ", seed " << scenario.seed << ", nonce "
+              << nonce << ", LCM '" << opt.lcm_url << "'\n";
+  }
+
+  if (opt.mode == "lockstep") {
+    pe::sim::LockstepSettings s;
+    s.resend_s = opt.resend_ms / 1000.0;
+    s.silence_timeout_s = opt.silence_timeout_s;
+    s.startup_timeout_s = opt.startup_timeout_s;
+    pe::sim::RunLockstep(sim, link, s);
+  } else {
+    pe::sim::RealtimeSettings s;
+    s.speed = opt.speed;
+    s.watchdog_s = opt.watchdog_s;
+    pe::sim::RunRealtime(sim, link, s);
+  }
+
+  // The final EPISODE three times (UDP may lose one), then the provenance again.
+  pe::episode_status_t status;
+  sim.FillStatus(link.counters(), status);
+  for (int i = 0; i < 3; ++i) bridge.PublishEpisode(status);
+  prov.utime = sim.utime();
+  bridge.PublishProvenance(prov);
+
+  const pe::sim::LinkCounters& c = link.counters();
+  std::ostringstream j;
+  j.precision(10);
+  j << "{\"outcome\":" << JsonString(status.outcome) << ",\"reason\":" << JsonString(status.reason)
+    << ",\"sim_time_s\":" << status.elapsed_s << ",\"ticks\":" << sim.tick()
+    << ",\"evader_goal_distance_in\":" << status.evader_goal_distance_m / pe::kMetresPerInch
+    << ",\"pursuer_evader_distance_in\":" << status.pursuer_evader_distance_m / pe::kMetresPerInch
+    << ",\"seed\":" << scenario.seed << ",\"nonce\":" << nonce
+    << ",\"frames_sent\":" << c.frames_sent << ",\"frames_resent\":" << c.frames_resent
+    << ",\"commands_received\":" << c.commands_received
+    << ",\"commands_rejected\":" << c.commands_rejected
+    << ",\"commands_clamped\":" << c.commands_clamped << "}";
+  std::cout << j.str() << std::endl;
+  if (stop_fd >= 0) close(stop_fd);
+  return sim.state().outcome == pe::sim::Outcome::kAborted ? kExitAborted : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Options opt;
+  CLI::App app{"pe_sim: the pursuit-evasion simulator (one episode over LCM)"};
+  app.add_option("scenario", opt.scenario, "scenario YAML file")->required();
+  app.add_option("--mode", opt.mode, "clock: lockstep (batch, tests) or realtime (by hand)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("--speed", opt.speed, "realtime: simulated seconds per wall second")
+      ->check(CLI::Range(0.01, 1000.0))
+      ->capture_default_str();
+  app.add_option("--seed", opt.seed, "episode seed (overrides the scenario's)");
+  app.add_option("--nonce", opt.nonce, "episode nonce (default: random)");
+  app.add_option("--lcm-url", opt.lcm_url, "LCM URL (default: LCM's own)");
+  app.add_option("--resend-ms", opt.resend_ms, "lockstep: resend an unanswered frame after [ms]")
+      ->check(CLI::Range(0.1, 10000.0))
+      ->capture_default_str();
+  app.add_option("--silence-timeout-s", opt.silence_timeout_s,
+                 "lockstep: abort when a robot is silent this long [s]")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  app.add_option("--startup-timeout-s", opt.startup_timeout_s,
+                 "lockstep: wait this long for every robot's first command [s]")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  app.add_option("--watchdog-s", opt.watchdog_s,
+                 "realtime: stop a robot whose last command is older (simulated time) [s]")
+      ->check(CLI::Range(0.001, 60.0))
+      ->capture_default_str();
+  app.add_option("--test-drop-frames", opt.faults.drop_frames_p,
+                 "TEST OPTION: drop this share of outgoing sensor frames")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--test-drop-commands", opt.faults.drop_commands_p,
+                 "TEST OPTION: ignore this share of received commands, as if lost")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--test-duplicate-frames", opt.faults.duplicate_frames_p,
+                 "TEST OPTION: send this share of sensor frames twice")
+      ->check(CLI::Range(0.0, 1.0));
+  app.add_flag("--quiet", opt.quiet, "no start-up line on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "pe_sim: " << e.what() << "\n";
+    return pe::kExitBadInput;
+  }
+  try {
+    return Run(opt);
+  } catch (const pe::InputError& e) {
+    std::cerr << "pe_sim: " << e.what() << "\n";
+    return pe::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "pe_sim: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,63 @@
+#include "simulator/realtime_clock.hpp"
+
+#include <algorithm>
+
+namespace pe::sim {
+
+void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) {
+  using Clock = std::chrono::steady_clock;
+  const auto nu = static_cast<std::size_t>(sim.world().num_robots());
+  std::vector<pe::sensor_frame_t> frames(nu);
+  std::vector<WheelCommand> latest(nu);
+  std::vector<std::int64_t> latest_tick(nu, -1);
+  std::vector<std::int64_t> received_utime(nu, -1);  // simulated time of reception, -1: never
+  std::vector<WheelCommand> applied(nu);
+
+  link.bus().SetCommandHandler([&](int robot, const pe::motor_command_t* msg) {
+    const std::optional<WheelCommand> cmd = link.Accept(msg);
+    if (!cmd) return;
+    const auto r = static_cast<std::size_t>(robot);
+    if (msg->tick > sim.tick() || msg->tick < latest_tick[r]) {
+      link.Reject();  // from the future, or older than one already applied
+      return;
+    }
+    latest[r] = *cmd;
+    latest_tick[r] = msg->tick;
+    received_utime[r] = sim.utime();
+    link.CountAccepted();
+  });
+
+  const double wall_tick_s = sim.world().scenario().tick_s() / settings.speed;
+  const auto period =
+      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wall_tick_s));
+  const auto watchdog_us = static_cast<std::int64_t>(settings.watchdog_s * 1e6);
+  TickReporter reporter;
+  Clock::time_point next = Clock::now();
+  bool stop = false;
+  while (!sim.state().over() && !stop) {
+    for (std::size_t r = 0; r < nu; ++r) {
+      sim.FillFrame(static_cast<int>(r), frames[r]);
+      link.SendFrame(static_cast<int>(r), frames[r], false);
+    }
+    next += period;
+    for (Clock::time_point now = Clock::now(); now < next; now = Clock::now()) {
+      if (!link.bus().Poll(std::chrono::duration_cast<std::chrono::microseconds>(next - now))) {
+        stop = true;
+        break;
+      }
+    }
+    if (stop) break;
+    for (std::size_t r = 0; r < nu; ++r) {
+      const bool fresh = received_utime[r] >= 0 && sim.utime() - received_utime[r] <= watchdog_us;
+      applied[r] = fresh ? latest[r] : WheelCommand{};
+    }
+    sim.Step(applied);
+    reporter.AfterStep(sim, link);
+    // Never try to catch up by more than one tick after a stall.
+    next = std::max(next, Clock::now() - period);
+  }
+  if (stop) sim.Abort("interrupted");
+  link.bus().SetCommandHandler(nullptr);
+}
+
+}  // namespace pe::sim
