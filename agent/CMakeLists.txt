@@ -5,3 +5,34 @@ foreach(part planner behaviour)
     add_subdirectory(${part})
   endif()
 endforeach()
+
+# pe_agent_core: everything but the bus (HAL structs, scheduler, tasks, Algorithm 2, policies,
+# config, watchdog logic, firmware). Tests and benchmarks link this.
+add_library(pe_agent_core STATIC
+  config.cpp
+  diff_drive.cpp
+  firmware.cpp
+  frame_gate.cpp
+  mode_timer.cpp
+  scheduler.cpp
+  watchdog.cpp
+  policies/policy.cpp
+  reactive/obstacle_avoidance.cpp
+  reactive/pure_pursuit.cpp
+  tasks/behaviour_task.cpp
+  tasks/mapping_task.cpp
+  tasks/motor_control_task.cpp
+  tasks/sensing_task.cpp
+  tasks/simple_behaviour.cpp
+  tasks/stuck_detector.cpp
+  tasks/telemetry_task.cpp)
+target_include_directories(pe_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pe_agent_core PUBLIC pe_common)
+
+# The LCM driver: the hardware boundary.
+add_library(pe_agent_lcm STATIC drivers/lcm_driver.cpp)
+target_link_libraries(pe_agent_lcm PUBLIC pe_agent_core PRIVATE pe_lcmtypes)
+
+add_executable(pe_agent main.cpp)
+target_link_libraries(pe_agent PRIVATE pe_agent_lcm CLI11::CLI11)
+install(TARGETS pe_agent RUNTIME DESTINATION bin)

@@ -1,0 +1,57 @@
+#pragma once
+// The agent's LCM driver: the only place in agent/ that knows LCM. Subscribes to nothing but
+// SENSORS_<id>, converts frames to the HAL struct, hands them to the firmware, and publishes
+// MOTOR_<id>, TELEMETRY_<id> (agent_telemetry_t) and BELIEF_<id> (belief_map_t, run-length
+// coded). Holds the watchdog (monotonic clock: the hardware boundary).
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "agent/firmware.hpp"
+#include "agent/watchdog.hpp"
+
+namespace lcm {
+class LCM;
+class ReceiveBuffer;
+}  // namespace lcm
+
+namespace pe::agent {
+
+struct DriverOptions {
+  std::string lcm_url;  // empty: LCM's default
+  bool quiet = false;   // no informational lines on stderr (errors still show)
+};
+
+class LcmDriver {
+ public:
+  // Throws InputError when LCM cannot be opened with the URL.
+  LcmDriver(Firmware& firmware, DriverOptions options);
+  ~LcmDriver();
+  LcmDriver(const LcmDriver&) = delete;
+  LcmDriver& operator=(const LcmDriver&) = delete;
+
+  // Serves frames until should_stop() returns true or the watchdog gives up; publishes a zero
+  // command before returning. Returns the process exit code (0 for a clean stop, 1 when LCM
+  // fails).
+  int Run(const std::function<bool()>& should_stop);
+
+ private:
+  void OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  void Publish(const MotorCommand& cmd);
+  void PublishTelemetry();
+  void PublishBelief();
+  void Info(const std::string& line) const;
+
+  Firmware& fw_;
+  DriverOptions options_;
+  std::unique_ptr<lcm::LCM> lcm_;
+  Watchdog watchdog_;
+  std::string motor_channel_;
+  std::string telemetry_channel_;
+  std::string belief_channel_;
+  std::int64_t rejections_reported_ = 0;
+  bool stop_reported_ = false;
+};
+
+}  // namespace pe::agent

@@ -1,0 +1,92 @@
+#include "agent/frame_gate.hpp"
+
+#include <cmath>
+
+namespace pe::agent {
+
+const char* VerdictName(FrameVerdict v) {
+  switch (v) {
+    case FrameVerdict::kAccept:
+      return "accept";
+    case FrameVerdict::kResend:
+      return "resend";
+    case FrameVerdict::kStale:
+      return "stale";
+    case FrameVerdict::kForeign:
+      return "foreign";
+    case FrameVerdict::kMalformed:
+      return "malformed";
+  }
+  return "?";
+}
+
+std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int expected_rays) {
+  if (f.robot_id != robot_id) return "robot id '" + f.robot_id + "' is not '" + robot_id + "'";
+  if (f.utime_us < 0 || f.tick < 0) return "negative utime or tick";
+  if (!std::isfinite(f.pose.x) || !std::isfinite(f.pose.y) || !std::isfinite(f.pose.theta)) {
+    return "non-finite pose";
+  }
+  for (const RangeReading& r : f.ranges) {
+    if (!std::isfinite(r.angle_rad) || !std::isfinite(r.distance_m) || !std::isfinite(r.max_m) ||
+        r.distance_m < 0.0 || r.max_m <= 0.0) {
+      return "bad range reading";
+    }
+  }
+  if (static_cast<int>(f.rays.size()) != expected_rays) {
+    return "num_rays " + std::to_string(f.rays.size()) + " is not the configured " +
+           std::to_string(expected_rays);
+  }
+  if (!std::isfinite(f.vision_range_m) || f.vision_range_m <= 0.0) return "bad vision range";
+  const int num_ids = static_cast<int>(f.robot_ids.size());
+  for (const VisionRay& r : f.rays) {
+    if (!std::isfinite(r.angle_rad) || !std::isfinite(r.distance_m) || r.distance_m < 0.0) {
+      return "bad ray";
+    }
+    switch (r.hit) {
+      case RayHit::kNothing:
+      case RayHit::kObstacle:
+        break;
+      case RayHit::kRobot:
+        if (r.robot_index < 0 || r.robot_index >= num_ids) return "ray robot index out of range";
+        if (r.robot_class != RobotClass::kPursuer && r.robot_class != RobotClass::kEvader) {
+          return "ray hit a robot of unknown class";
+        }
+        break;
+      default:
+        return "unknown ray hit kind";
+    }
+  }
+  return "";
+}
+
+FrameGate::FrameGate(std::string robot_id, int expected_rays)
+    : robot_id_(std::move(robot_id)), expected_rays_(expected_rays) {}
+
+FrameVerdict FrameGate::Admit(const SensorFrame& frame, std::string* why) {
+  std::string reason = ValidateFrame(frame, robot_id_, expected_rays_);
+  FrameVerdict v = FrameVerdict::kAccept;
+  if (!reason.empty()) {
+    v = FrameVerdict::kMalformed;
+    ++counters_.rejected;
+  } else if (latched_ && frame.nonce != nonce_) {
+    v = FrameVerdict::kForeign;
+    ++counters_.foreign;
+    reason = "nonce " + std::to_string(frame.nonce) + " is not this episode's";
+  } else if (latched_ && frame.tick == last_tick_) {
+    v = FrameVerdict::kResend;
+    ++counters_.repeated;
+  } else if (latched_ && frame.tick < last_tick_) {
+    v = FrameVerdict::kStale;
+    ++counters_.stale;
+    reason = "tick " + std::to_string(frame.tick) + " is older than " + std::to_string(last_tick_);
+  } else {
+    latched_ = true;
+    nonce_ = frame.nonce;
+    last_tick_ = frame.tick;
+    ++counters_.accepted;
+  }
+  if (why) *why = reason;
+  return v;
+}
+
+}  // namespace pe::agent

@@ -1,0 +1,52 @@
+#pragma once
+// Frame acceptance, kept apart from LCM so it can be tested: validates a frame, latches the
+// episode nonce of the first valid frame, and applies the lockstep rule on ticks.
+
+#include <cstdint>
+#include <string>
+
+#include "agent/hal/sensor_frame.hpp"
+#include "agent/state.hpp"
+
+namespace pe::agent {
+
+enum class FrameVerdict {
+  kAccept,     // a new tick: run the tasks and answer
+  kResend,     // the tick last answered: answer again with the cached command, run nothing
+  kStale,      // older than the tick last answered: ignore
+  kForeign,    // another episode's nonce: ignore
+  kMalformed,  // fails validation: ignore
+};
+
+const char* VerdictName(FrameVerdict v);
+
+// Empty when the frame is well formed for this robot, else the reason: wrong robot id,
+// non-finite or negative values, a ray count other than `expected_rays`, a robot hit without a
+// valid robot index, an unknown hit kind.
+std::string ValidateFrame(const SensorFrame& frame, const std::string& robot_id, int expected_rays);
+
+class FrameGate {
+ public:
+  FrameGate(std::string robot_id, int expected_rays);
+
+  // Classifies and counts the frame; an accepted frame becomes the last answered tick (and
+  // latches the nonce if it is the first). `why` receives the reason of a rejection.
+  FrameVerdict Admit(const SensorFrame& frame, std::string* why = nullptr);
+  // A payload that could not even be decoded.
+  void CountUndecodable() { ++counters_.rejected; }
+
+  const FrameCounters& counters() const { return counters_; }
+  bool latched() const { return latched_; }
+  std::int64_t nonce() const { return nonce_; }
+  std::int64_t last_tick() const { return last_tick_; }
+
+ private:
+  std::string robot_id_;
+  int expected_rays_;
+  bool latched_ = false;
+  std::int64_t nonce_ = 0;
+  std::int64_t last_tick_ = -1;
+  FrameCounters counters_;
+};
+
+}  // namespace pe::agent

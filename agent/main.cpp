@@ -1,0 +1,84 @@
+// pe_agent: the robot firmware. Receives SENSORS_<id>, answers MOTOR_<id>.
+//   pe_agent --role pursuer|evader --id ID --config FILE [--policy parked|line|circle]
+//            [--lcm-url URL] [--quiet]
+// Bad flags or a bad configuration: a message naming it, exit 2. SIGINT/SIGTERM: zero command,
+// exit 0.
+
+#include <CLI/CLI.hpp>
+
+#include <csignal>
+#include <iostream>
+#include <optional>
+#include <string>
+
+#include "agent/config.hpp"
+#include "agent/drivers/lcm_driver.hpp"
+#include "agent/firmware.hpp"
+#include "agent/policies/policy.hpp"
+#include "common/input_error.hpp"
+
+namespace {
+
+// Set by the signal handler; the one global the process needs.
+volatile std::sig_atomic_t g_stop = 0;
+
+void OnSignal(int) { g_stop = 1; }
+
+void InstallSignalHandlers() {
+  struct sigaction sa {};
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace pe::agent;
+  CLI::App app{"pe_agent: pursuit-evasion robot firmware over LCM"};
+  std::string role_name;
+  std::string id;
+  std::string config_file;
+  std::string policy_name;
+  std::string lcm_url;
+  bool quiet = false;
+  app.add_option("--role", role_name, "pursuer or evader")->required();
+  app.add_option("--id", id, "robot id (channel suffix)")->required();
+  app.add_option("--config", config_file, "agent configuration YAML")->required();
+  app.add_option("--policy", policy_name,
+                 "scripted policy replacing the behaviour: parked, line, circle");
+  app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own)");
+  app.add_flag("--quiet", quiet, "no informational lines on stderr");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : pe::kExitBadInput;
+  }
+
+  try {
+    const Role role = ParseRole(role_name, "--role");
+    std::optional<Policy> policy;
+    if (!policy_name.empty()) policy = ParsePolicy(policy_name, "--policy");
+    const AgentConfig config = LoadAgentConfig(config_file);
+    if (config.role != role) {
+      throw pe::InputError("--role " + role_name + " does not match " + config_file +
+                           ": robot.role " + RoleName(config.role));
+    }
+    if (config.robot_id != id) {
+      throw pe::InputError("--id " + id + " does not match " + config_file + ": robot.id " +
+                           config.robot_id);
+    }
+    InstallSignalHandlers();
+    Firmware firmware(config, policy);
+    LcmDriver driver(firmware, {lcm_url, quiet});
+    return driver.Run([] { return g_stop != 0; });
+  } catch (const pe::InputError& e) {
+    std::cerr << "pe_agent: " << e.what() << "\n";
+    return pe::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "pe_agent: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,25 @@
+#pragma once
+// Path following for differential drive: a carrot (pure-pursuit) law. The carrot is the point one
+// lookahead distance further along the path than the point of the path closest to the robot; the
+// robot drives on the arc through it (curvature 2 sin(alpha) / distance), and turns in place when
+// the carrot is more than 60 degrees off its heading.
+
+#include <vector>
+
+#include "agent/diff_drive.hpp"
+#include "common/geometry.hpp"
+
+namespace pe::agent {
+
+// The carrot on the polyline pose -> knots[0] -> ... (the last knot when the path is shorter).
+Vec2 CarrotPoint(const Vec2& position, const std::vector<Vec2>& knots, double lookahead_m);
+
+// Twist towards the carrot at up to max_speed_mps; zero when the path is empty.
+Twist PurePursuit(const Pose2& pose, const std::vector<Vec2>& knots, double lookahead_m,
+                  const DriveGeometry& geometry);
+
+// Twist that turns to a heading (turn in place when more than 60 degrees off), at full speed
+// otherwise.
+Twist SteerToHeading(const Pose2& pose, double heading_rad, const DriveGeometry& geometry);
+
+}  // namespace pe::agent

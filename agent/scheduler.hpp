@@ -1,0 +1,56 @@
+#pragma once
+// A fixed-rate scheduler on the sensor clock (frame utime, never the wall clock): each task has a
+// period; on every Tick() the tasks whose due time has come run, in the order they were added.
+// Run times are measured with a monotonic clock for status figures only.
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "agent/task.hpp"
+
+namespace pe::agent {
+
+// Monotonic microseconds, for status figures only (run times). Tests may pass a fake.
+using MonotonicClockUs = std::function<std::int64_t()>;
+std::int64_t SteadyClockUs();
+
+struct TaskStatus {
+  std::string name;
+  double period_s = 0.0;
+  std::int64_t runs = 0;
+  double last_run_us = 0.0;
+  double max_run_us = 0.0;
+  std::int64_t overruns = 0;  // runs that took longer than the period
+};
+
+class Scheduler {
+ public:
+  explicit Scheduler(MonotonicClockUs clock = SteadyClockUs);
+
+  // period_s > 0. A task first runs on the first Tick().
+  void Add(std::unique_ptr<Task> task, double period_s);
+
+  // Runs every due task at sensor time utime_us. A task is due when the sensor time has reached
+  // its next due time, less a quarter period of tolerance for frame jitter; due times advance by
+  // whole periods (no drift), and skip ahead when the clock jumped past more than one period.
+  void Tick(std::int64_t utime_us, AgentState& state);
+
+  const std::vector<TaskStatus>& status() const { return status_; }
+  std::size_t size() const { return tasks_.size(); }
+
+ private:
+  struct Entry {
+    std::unique_ptr<Task> task;
+    std::int64_t period_us = 0;
+    std::int64_t next_due_us = 0;
+    bool started = false;
+  };
+  MonotonicClockUs clock_;
+  std::vector<Entry> tasks_;
+  std::vector<TaskStatus> status_;
+};
+
+}  // namespace pe::agent

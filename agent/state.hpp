@@ -1,0 +1,89 @@
+#pragma once
+// The firmware's blackboard: what the tasks share, written and read in the scheduler's fixed
+// order (sensing, mapping, behaviour, planner, motor control, telemetry). Plain data.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "agent/hal/motor_command.hpp"
+#include "agent/hal/sensor_frame.hpp"
+#include "common/geometry.hpp"
+#include "common/grid.hpp"
+
+namespace pe::agent {
+
+// The other robot seen at one frame: the mean of its ray hit points, pushed into its body.
+struct Sighting {
+  double t_s = 0.0;  // sensor time
+  Vec2 position = Vec2::Zero();
+  std::string robot_id;
+  RobotClass robot_class = RobotClass::kNone;
+  int rays = 0;  // how many rays hit it
+};
+
+// What the behaviour layer decided (the mode/goal seam).
+struct BehaviourDecision {
+  std::string mode = "idle";
+  std::optional<Vec2> goal;
+  bool flee = false;         // the planner should reward an immediate turn
+  bool random_walk = false;  // reactive wandering overrides the path
+  // Scripted policies drive the wheels directly (open loop); Algorithm 2 still applies when
+  // `avoid_obstacles` is set.
+  std::optional<WheelSpeeds> open_loop;
+  bool avoid_obstacles = true;
+  std::optional<Vec2> prediction;  // the pursuer's predicted evader position, for telemetry
+  std::string prediction_pattern;
+};
+
+// A path for motor control to follow (the PathSource seam): knots in world coordinates from
+// near the robot to the goal. The planner task writes it; absent means "steer to the goal".
+struct PlannedPath {
+  std::vector<Vec2> knots;
+  bool feasible = true;
+  double cost = 0.0;
+  std::int64_t cycles = 0;  // planning cycles run so far
+};
+
+struct FrameCounters {
+  std::int64_t accepted = 0;
+  std::int64_t rejected = 0;  // malformed or wrong-robot frames
+  std::int64_t foreign = 0;   // another episode's nonce
+  std::int64_t repeated = 0;  // resends answered from the cache
+  std::int64_t stale = 0;     // ticks older than the last answered
+};
+
+struct AgentState {
+  // Set by the firmware before the tasks run.
+  SensorFrame frame;
+  double now_s = 0.0;
+  Pose2 pose;
+
+  // Sensing.
+  std::vector<Sighting> sightings;  // history, oldest first, one per frame with a sighting
+  bool sees_other = false;          // a robot is in sight in the current frame
+  double first_sighting_s = -1.0;
+
+  // Mapping: the agent's own belief (unknown counts as free for planning and visibility).
+  OccupancyGrid belief;
+
+  // Behaviour.
+  BehaviourDecision behaviour;
+  bool stuck = false;  // no progress while trying to move (StuckDetector)
+
+  // Planner (optional).
+  std::optional<PlannedPath> path;
+
+  // Motor control.
+  WheelSpeeds wheels;
+  double turn_rate_cmd_rps = 0.0;
+  double max_turn_rate_jump_rps = 0.0;
+  bool avoidance_active = false;
+
+  // Outputs for the driver: set by the telemetry and belief tasks when a message is due.
+  bool telemetry_due = false;
+  bool belief_due = false;
+};
+
+}  // namespace pe::agent

@@ -1,0 +1,37 @@
+#pragma once
+// Motor control: turns the behaviour's decision into wheel speeds, in this order of precedence:
+// a scripted policy's open-loop wheels; the random walk; the planner's path (the PathSource seam:
+// state.path); steering straight to the goal; else stop. Algorithm 2 then overrides near
+// obstacles (unless the decision turns it off). Also feeds the stuck detector and keeps the
+// turn-rate figures for telemetry.
+
+#include <random>
+
+#include "agent/config.hpp"
+#include "agent/diff_drive.hpp"
+#include "agent/task.hpp"
+#include "agent/tasks/stuck_detector.hpp"
+
+namespace pe::agent {
+
+class MotorControlTask : public Task {
+ public:
+  // period_s: the task's own period, over which Algorithm 2 spreads its per-tick turn.
+  MotorControlTask(const AgentConfig& config, double period_s);
+  std::string Name() const override { return "motor_control"; }
+  void Run(AgentState& state) override;
+
+ private:
+  Twist RandomWalk(const AgentState& state);
+
+  DriveGeometry geometry_;
+  double period_s_;
+  double lookahead_m_;
+  StuckDetector stuck_;
+  std::mt19937_64 rng_;
+  double walk_heading_rad_ = 0.0;
+  double walk_change_s_ = -1.0;  // when to draw the next random heading
+  bool have_last_turn_ = false;
+};
+
+}  // namespace pe::agent
