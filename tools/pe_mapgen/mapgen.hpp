@@ -1,0 +1,46 @@
+#pragma once
+// Seeded map generator: an arena like the paper's Fig. 4 (many obstacles, traps, starts in the
+// bottom corners out of each other's sight, the evader's goal top-left) or an open map.
+
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <string>
+
+#include "common/geometry.hpp"
+
+namespace pe::mapgen {
+
+enum class Kind { kArena, kOpen };
+
+struct Layout {
+  int size_px = 600;
+  double resolution_m = kMetresPerInch;  // one inch per pixel
+  Pose2 pursuer_start{1.0, 1.0, kPi / 2};
+  Pose2 evader_start{14.24, 1.0, kPi / 2};
+  Vec2 goal{1.0, 14.24};
+  TriangleShape robot;
+};
+
+struct Generated {
+  cv::Mat picture_bgr;
+  std::uint64_t seed_used = 0;  // the seed whose drawing passed the checks
+  int attempts = 0;
+};
+
+// Draws with `seed`, checks, and re-draws with seed + 1, ... until the checks pass (at most
+// `max_attempts`; throws std::runtime_error after that).
+Generated Generate(Kind kind, std::uint64_t seed, const Layout& layout, int max_attempts = 100);
+
+// The checks, also used by tests. Reachability: 4-connected BFS of the robot's centroid over the
+// map inflated by the robot's circumradius (12 in for the default triangle), a sufficient
+// condition: a centroid path there can be driven with any heading. Sight: straight lines from each
+// start's centroid to the centre, vertices and edge midpoints of the other's triangle all hit an
+// obstacle (regardless of the vision range).
+bool GoalReachable(const cv::Mat& picture_bgr, const Layout& layout);
+bool StartsHidden(const cv::Mat& picture_bgr, const Layout& layout);
+
+// YAML for the picture (obstacles dark, obstacle_colours set).
+std::string MapYaml(const std::string& image_file, const Layout& layout, Kind kind,
+                    std::uint64_t seed);
+
+}  // namespace pe::mapgen
