@@ -1,0 +1,205 @@
+#pragma once
+// Visibility on a belief map (paper IV-A, Algorithm 3), shared by both agents: the pursuer goes to
+// the most visible reachable point (explore) or to the point from which the last-seen evader's
+// surroundings are most visible (smart seeding); the evader hides at the least visible one (evade).
+//
+// Unknown cells are transparent: only kOccupied cells and the map's outside block a ray, so an
+// unexplored region looks the most visible and the pursuer explores it.
+
+#include <cmath>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "common/geometry.hpp"
+#include "common/grid.hpp"
+
+namespace pe::behaviour {
+
+// Sum of the lengths of `rays` rays cast from p at angles 2*pi*k/rays (k = 0..rays-1), each cut at
+// max_range_m or at the first blocking cell (exact CastRay). The reference definition of the score;
+// for many seeds use VisibilityField::Score, which gives the same numbers much faster.
+double VisibilityScore(const OccupancyGrid& belief, Vec2 p, int rays, double max_range_m);
+
+// A distance field over a belief map, for fast ray casting by sphere tracing and for clearance.
+// Build cost is linear in the cells (an exact Euclidean distance transform); rebuild it when the
+// occupied cells change, at most at the re-choose rate (2 Hz). It keeps no reference to the grid.
+class VisibilityField {
+ public:
+  VisibilityField() = default;
+  explicit VisibilityField(const OccupancyGrid& belief) { Build(belief); }
+  void Build(const OccupancyGrid& belief);
+
+  bool empty() const { return width_ == 0; }
+  int width() const { return width_; }
+  int height() const { return height_; }
+  double resolution_m() const { return res_m_; }
+  // Hash of the occupied cells the field was built from (see OccupancyFingerprint).
+  std::uint64_t fingerprint() const { return fingerprint_; }
+
+  // Same result as pe::CastRay on the grid it was built from (to floating-point rounding): the
+  // distance along the unit vector dir to the first blocking cell, or max_range_m.
+  double CastRay(const Vec2& origin, const Vec2& dir, double max_range_m) const;
+  // Sum of ray lengths, as VisibilityScore.
+  double Score(const Vec2& p, int rays, double max_range_m) const;
+  // Score with precomputed unit directions (see RayDirections).
+  double Score(const Vec2& p, std::span<const Vec2> dirs, double max_range_m) const;
+  // True when nothing blocks the segment a-b (unknown is transparent).
+  bool LineOfSight(const Vec2& a, const Vec2& b) const;
+
+  CellIndex CellOf(const Vec2& p) const {
+    return {static_cast<int>(std::floor((p.x() - origin_.x()) / res_m_)),
+            static_cast<int>(std::floor((p.y() - origin_.y()) / res_m_))};
+  }
+  Vec2 CellCentre(int ix, int iy) const {
+    return {origin_.x() + (ix + 0.5) * res_m_, origin_.y() + (iy + 0.5) * res_m_};
+  }
+  // Occupied or outside the map.
+  bool Blocked(int ix, int iy) const {
+    return ix < 0 || iy < 0 || ix >= width_ || iy >= height_ || CentreDistance(ix, iy) == 0.0f;
+  }
+
+  // Lower bound of the distance from the centre of cell (ix, iy) to the nearest blocking cell
+  // [m]; 0 for a blocking cell.
+  double ClearanceM(int ix, int iy) const;
+  double ClearanceM(const Vec2& p) const;
+
+ private:
+  // Distance (in cells) from a cell centre to the nearest blocking cell centre, with the map's
+  // outside counted as blocking; indexed on a grid padded by one cell on each side.
+  float CentreDistance(int ix, int iy) const {
+    return dist_[static_cast<std::size_t>(iy + 1) * static_cast<std::size_t>(width_ + 2) +
+                 static_cast<std::size_t>(ix + 1)];
+  }
+
+  int width_ = 0;
+  int height_ = 0;
+  double res_m_ = 1.0;
+  Vec2 origin_ = Vec2::Zero();
+  std::vector<float> dist_;
+  std::vector<std::uint8_t> step_;  // padded; safe ray-marching step codes (see visibility.cpp)
+  std::uint64_t fingerprint_ = 0;
+};
+
+// Hash of which cells are occupied (free/unknown do not matter for visibility): a cheap test of
+// whether a field built earlier is still current.
+std::uint64_t OccupancyFingerprint(const OccupancyGrid& belief);
+
+// Unit vectors at angles 2*pi*k/rays.
+std::vector<Vec2> RayDirections(int rays);
+
+// Where the robot can go on its belief map (unknown counts as free): cells whose clearance is at
+// least passage_clearance_m, 4-connected to the robot's cell. When the robot's own cell is below
+// that clearance (it stands close to a wall), the fill starts from every passable cell within
+// start_radius_m of it.
+class ReachableSet {
+ public:
+  ReachableSet() = default;
+  ReachableSet(const VisibilityField& field, const Vec2& start, double passage_clearance_m,
+               double start_radius_m);
+
+  bool Reachable(int ix, int iy) const {
+    return ix >= 0 && iy >= 0 && ix < width_ && iy < height_ &&
+           reach_[static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) +
+                  static_cast<std::size_t>(ix)] != 0;
+  }
+  std::size_t count() const { return count_; }
+
+ private:
+  int width_ = 0;
+  int height_ = 0;
+  std::vector<std::uint8_t> reach_;
+  std::size_t count_ = 0;
+};
+
+// Settings of seed placement and scoring. Lengths in metres.
+struct SeedSettings {
+  int num_seeds = 256;                        // [1, 4096] seeds per choice
+  int rays = 180;                             // [4, 3600] rays per seed (vision: 180 rays)
+  double max_range_m = 240 * kMetresPerInch;  // (0, 100] ray length cap (vision range 240 in)
+  // (0, 2] a seed's clearance, so that the robot fits there in any heading: the triangle's
+  // circumradius (12 in for the 18 x 12 in robot).
+  double seed_clearance_m = 12 * kMetresPerInch;
+  // (0, 2] clearance for passing between cells: half the base (6 in), so gaps narrower than the
+  // robot's 12 in base are traps.
+  double passage_clearance_m = 6 * kMetresPerInch;
+  // (0, 5] where the reachability fill starts when the robot's own cell is tight.
+  double start_radius_m = 12 * kMetresPerInch;
+};
+
+// All cells where a seed may go: reachable and with at least seed_clearance_m of clearance.
+class SeedCandidates {
+ public:
+  SeedCandidates(const VisibilityField& field, const ReachableSet& reach, double seed_clearance_m);
+
+  bool empty() const { return cells_.empty(); }
+  std::size_t size() const { return cells_.size(); }
+  bool Contains(const Vec2& p) const;
+
+  // n seeds drawn uniformly (with replacement) over all candidate cells; seeds are cell centres.
+  std::vector<Vec2> Uniform(int n, std::mt19937_64& rng) const;
+  // n seeds drawn uniformly over the candidate cells whose centre lies within radius_m of centre
+  // (the smart-seeding pattern); all of them when there are at most n; empty when there is none.
+  std::vector<Vec2> InDisc(const Vec2& centre, double radius_m, int n, std::mt19937_64& rng) const;
+
+ private:
+  const VisibilityField* field_;
+  std::vector<std::uint8_t> is_candidate_;
+  std::vector<CellIndex> cells_;
+};
+
+struct VisibilityChoice {
+  Vec2 point = Vec2::Zero();
+  double score = 0.0;  // [m] sum of ray lengths (smart seeding: see SmartSeedingScore)
+};
+
+// Algorithm 3: n seeds uniformly over the candidates; the one with the largest sum of ray lengths.
+// nullopt when there is no candidate cell.
+std::optional<VisibilityChoice> MaxVisibility(const VisibilityField& field,
+                                              const SeedCandidates& candidates,
+                                              const SeedSettings& settings, std::mt19937_64& rng);
+// The evader's evade: the same seeds, the least visible one. When radius_m > 0 only seeds within
+// radius_m of centre are drawn.
+std::optional<VisibilityChoice> MinVisibility(const VisibilityField& field,
+                                              const SeedCandidates& candidates,
+                                              const SeedSettings& settings, std::mt19937_64& rng,
+                                              const Vec2& centre = Vec2::Zero(),
+                                              double radius_m = 0.0);
+
+// Smart seeding (paper IV-A). "Most likely to see the evader again" is defined as: the number of
+// watch points the seed has a clear line of sight to within max_range_m, where the watch points
+// are the last sighting, the predicted positions of the evader (if any), and `ring_points` points
+// on a circle of ring_radius_m around the last sighting (where the evader may have gone since),
+// leaving out watch points in occupied cells. Predicted points count twice (the track says the
+// evader is heading there). Ties are broken by the seed's plain visibility score divided by
+// rays * max_range_m (so it adds less than 1): among seeds that see the same watch points, the
+// more open one wins.
+struct SmartSeedingSettings {
+  double radius_m = 60 * kMetresPerInch;       // (0, 10] seeds within this of the last sighting
+  int num_seeds = 64;                          // [1, 4096]
+  double ring_radius_m = 30 * kMetresPerInch;  // (0, 10]
+  int ring_points = 8;                         // [0, 64]
+};
+
+double SmartSeedingScore(const VisibilityField& field, const Vec2& seed,
+                         std::span<const Vec2> watch_points, std::span<const double> weights,
+                         const SeedSettings& settings);
+
+// Watch points and weights for SmartSeedingScore (see above).
+struct WatchPoints {
+  std::vector<Vec2> points;
+  std::vector<double> weights;
+};
+WatchPoints MakeWatchPoints(const VisibilityField& field, const Vec2& last_sighting,
+                            std::span<const Vec2> predicted, const SmartSeedingSettings& smart);
+
+// Seeds in the disc around the last sighting, scored by SmartSeedingScore; nullopt when no
+// candidate cell lies in the disc.
+std::optional<VisibilityChoice> SmartSeeding(
+    const VisibilityField& field, const SeedCandidates& candidates, const Vec2& last_sighting,
+    std::span<const Vec2> predicted, const SeedSettings& settings,
+    const SmartSeedingSettings& smart, std::mt19937_64& rng);
+
+}  // namespace pe::behaviour

@@ -1,0 +1,272 @@
+// Visibility (Algorithm 3) on hand-made belief maps: the fast field agrees with the exact ray
+// cast, max visibility prefers open and unknown space, min visibility finds a hidden pocket, and
+// seeds keep clear of obstacles and within their disc.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "agent/behaviour/visibility.hpp"
+
+namespace pe::behaviour {
+namespace {
+
+constexpr double kIn = kMetresPerInch;
+
+// A grid at 1 inch per cell, all `fill`, with a one-cell occupied border.
+OccupancyGrid Box(int w, int h, Cell fill = Cell::kFree) {
+  OccupancyGrid g(w, h, kIn, Vec2::Zero(), fill);
+  for (int x = 0; x < w; ++x) {
+    g.Set(x, 0, Cell::kOccupied);
+    g.Set(x, h - 1, Cell::kOccupied);
+  }
+  for (int y = 0; y < h; ++y) {
+    g.Set(0, y, Cell::kOccupied);
+    g.Set(w - 1, y, Cell::kOccupied);
+  }
+  return g;
+}
+
+void FillRect(OccupancyGrid& g, int x0, int y0, int x1, int y1, Cell c) {
+  for (int y = y0; y <= y1; ++y) {
+    for (int x = x0; x <= x1; ++x) {
+      if (g.InBounds(x, y)) g.Set(x, y, c);
+    }
+  }
+}
+
+Vec2 In(double x_in, double y_in) { return {x_in * kIn, y_in * kIn}; }
+
+bool InRect(const Vec2& p, double x0_in, double y0_in, double x1_in, double y1_in) {
+  return p.x() >= x0_in * kIn && p.x() <= x1_in * kIn && p.y() >= y0_in * kIn &&
+         p.y() <= y1_in * kIn;
+}
+
+// A seeded field of random boxes, thin walls and one-pixel diagonal lines, partly unknown.
+OccupancyGrid RandomField(int size, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  OccupancyGrid g(size, size, kIn, Vec2::Zero(), Cell::kFree);
+  std::uniform_int_distribution<int> pos(0, size - 1);
+  std::uniform_int_distribution<int> len(3, 40);
+  for (int i = 0; i < 40; ++i) {
+    const int x = pos(rng), y = pos(rng);
+    FillRect(g, x, y, x + len(rng), y + len(rng) / 4, Cell::kOccupied);
+  }
+  for (int i = 0; i < 20; ++i) {  // diagonal one-pixel lines
+    const int x = pos(rng), y = pos(rng), l = len(rng) * 2;
+    for (int k = 0; k < l; ++k) {
+      if (g.InBounds(x + k, y + k)) g.Set(x + k, y + k, Cell::kOccupied);
+    }
+  }
+  for (int i = 0; i < 10; ++i) {
+    const int x = pos(rng), y = pos(rng);
+    for (int yy = y; yy < y + 50; ++yy) {
+      for (int xx = x; xx < x + 50; ++xx) {
+        if (g.InBounds(xx, yy) && g.At(xx, yy) == Cell::kFree) g.Set(xx, yy, Cell::kUnknown);
+      }
+    }
+  }
+  return g;
+}
+
+TEST(VisibilityTest, FieldRaysMatchTheExactRayCast) {
+  const OccupancyGrid g = RandomField(300, 11);
+  const VisibilityField field(g);
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> coord(-0.2, 300 * kIn + 0.2);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  int rays = 0;
+  int off = 0;
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec2 o(coord(rng), coord(rng));
+    const double a = angle(rng);
+    const Vec2 dir(std::cos(a), std::sin(a));
+    const double exact = pe::CastRay(g, o, dir, 240 * kIn);
+    const double fast = field.CastRay(o, dir, 240 * kIn);
+    ++rays;
+    const double diff = std::abs(exact - fast);
+    worst = std::max(worst, diff);
+    if (diff > 1e-9) ++off;
+  }
+  // Exact to rounding; a ray through a cell corner may be decided the other way, by one cell.
+  EXPECT_LE(off, rays / 1000) << "rays off by more than 1e-9 m";
+  EXPECT_LE(worst, 1.5 * kIn);
+}
+
+TEST(VisibilityTest, ScoreMatchesTheReferenceDefinition) {
+  const OccupancyGrid g = RandomField(200, 5);
+  const VisibilityField field(g);
+  for (const Vec2& p : {In(20, 30), In(100, 100), In(150, 60)}) {
+    EXPECT_NEAR(field.Score(p, 180, 240 * kIn), VisibilityScore(g, p, 180, 240 * kIn), 2 * kIn);
+  }
+}
+
+TEST(VisibilityTest, UnknownCellsAreTransparent) {
+  OccupancyGrid g = Box(300, 50, Cell::kUnknown);
+  const VisibilityField field(g);
+  EXPECT_NEAR(field.CastRay(In(10, 25), Vec2(1, 0), 240 * kIn), 240 * kIn, 1e-12);
+  g.Set(100, 25, Cell::kOccupied);
+  const VisibilityField field2(g);
+  EXPECT_NEAR(field2.CastRay(In(10.5, 25.5), Vec2(1, 0), 240 * kIn), 89.5 * kIn, 1e-9);
+}
+
+TEST(VisibilityTest, MaxVisibilityPicksTheOpenRoomOverTheCorridor) {
+  // Left: a 150 x 150 in room; right: a 30 in wide, 250 in long corridor from its middle.
+  OccupancyGrid g = Box(400, 150);
+  FillRect(g, 150, 0, 399, 59, Cell::kOccupied);
+  FillRect(g, 150, 90, 399, 149, Cell::kOccupied);
+  const VisibilityField field(g);
+  const ReachableSet reach(field, In(75, 75), 6 * kIn, 12 * kIn);
+  const SeedSettings settings;
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    std::mt19937_64 rng(seed);
+    const auto best = MaxVisibility(field, cands, settings, rng);
+    ASSERT_TRUE(best.has_value());
+    EXPECT_TRUE(InRect(best->point, 0, 0, 150, 150))
+        << "seed " << seed << " chose " << best->point.transpose() / kIn;
+  }
+}
+
+TEST(VisibilityTest, MaxVisibilityPicksUnknownOverKnownClosedSpace) {
+  // Left: a known room of 120 x 120 in, closed but for a 30 in door; right: unknown space.
+  OccupancyGrid g = Box(500, 200, Cell::kUnknown);
+  FillRect(g, 1, 1, 119, 198, Cell::kFree);
+  FillRect(g, 120, 0, 121, 199, Cell::kOccupied);
+  FillRect(g, 120, 85, 121, 115, Cell::kFree);  // door
+  const VisibilityField field(g);
+  const ReachableSet reach(field, In(60, 100), 6 * kIn, 12 * kIn);
+  const SeedSettings settings;
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  for (std::uint64_t seed = 0; seed < 10; ++seed) {
+    std::mt19937_64 rng(seed);
+    const auto best = MaxVisibility(field, cands, settings, rng);
+    ASSERT_TRUE(best.has_value());
+    EXPECT_GT(best->point.x(), 122 * kIn) << "seed " << seed;
+  }
+}
+
+TEST(VisibilityTest, MinVisibilityLiesInAHiddenPocket) {
+  // An open room with an L-shaped dead end: in from the room's right wall by a 16 in passage,
+  // then up into a 40 x 40 in pocket that no ray from the room reaches.
+  OccupancyGrid g = Box(300, 200);
+  FillRect(g, 200, 0, 299, 199, Cell::kOccupied);
+  FillRect(g, 200, 40, 259, 55, Cell::kFree);  // passage
+  FillRect(g, 244, 56, 283, 95, Cell::kFree);  // pocket
+  FillRect(g, 244, 40, 283, 55, Cell::kFree);  // corner
+  const VisibilityField field(g);
+  const ReachableSet reach(field, In(100, 100), 6 * kIn, 12 * kIn);
+  SeedSettings settings;
+  settings.num_seeds = 3000;
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  ASSERT_TRUE(cands.Contains(In(264, 80)));
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    const auto least = MinVisibility(field, cands, settings, rng);
+    ASSERT_TRUE(least.has_value());
+    EXPECT_TRUE(InRect(least->point, 244, 56, 284, 96))
+        << "seed " << seed << " chose " << least->point.transpose() / kIn;
+  }
+}
+
+TEST(VisibilityTest, SeedsNeverFallInObstaclesAndTheRobotFitsThere) {
+  const OccupancyGrid g = RandomField(300, 21);
+  const VisibilityField field(g);
+  const SeedSettings settings;
+  const ReachableSet reach(field, In(150, 150), settings.passage_clearance_m,
+                           settings.start_radius_m);
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  ASSERT_FALSE(cands.empty());
+  std::mt19937_64 rng(4);
+  const TriangleShape shape;
+  for (const Vec2& s : cands.Uniform(2000, rng)) {
+    const CellIndex c = g.WorldToCell(s);
+    ASSERT_FALSE(g.IsOccupied(c.x, c.y));
+    for (int k = 0; k < 8; ++k) {
+      const Pose2 pose{s.x(), s.y(), k * kPi / 4};
+      EXPECT_FALSE(TriangleHitsOccupied(g, TriangleVertices(pose, shape)))
+          << s.transpose() / kIn << " heading " << k * 45;
+    }
+  }
+}
+
+TEST(VisibilityTest, NarrowGapsAreTrapsWideOnesAreNot) {
+  // Two rooms joined by a gap in a wall; the right room is reachable only if the robot fits.
+  for (const int gap_in : {10, 14}) {
+    OccupancyGrid g = Box(200, 100);
+    FillRect(g, 100, 0, 101, 99, Cell::kOccupied);
+    FillRect(g, 100, 50, 101, 50 + gap_in - 1, Cell::kFree);
+    const VisibilityField field(g);
+    const ReachableSet reach(field, In(50, 50), 6 * kIn, 12 * kIn);
+    EXPECT_EQ(reach.Reachable(150, 50), gap_in >= 12) << "gap " << gap_in << " in";
+    EXPECT_TRUE(reach.Reachable(50, 50));
+  }
+}
+
+TEST(VisibilityTest, ReachabilityStartsNextToAWall) {
+  OccupancyGrid g = Box(100, 100);
+  const VisibilityField field(g);
+  // The robot's centroid 4 in from the wall: its own cell is below the passage clearance.
+  const ReachableSet reach(field, In(4.5, 50), 6 * kIn, 12 * kIn);
+  EXPECT_TRUE(reach.Reachable(50, 50));
+}
+
+TEST(VisibilityTest, SmartSeedsStayWithinTheirRadius) {
+  const OccupancyGrid g = RandomField(300, 8);
+  const VisibilityField field(g);
+  const SeedSettings settings;
+  const ReachableSet reach(field, In(150, 150), settings.passage_clearance_m,
+                           settings.start_radius_m);
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  const SmartSeedingSettings smart;
+  std::mt19937_64 rng(9);
+  const Vec2 last = In(150, 150);
+  const auto seeds = cands.InDisc(last, smart.radius_m, smart.num_seeds, rng);
+  ASSERT_FALSE(seeds.empty());
+  for (const Vec2& s : seeds) {
+    EXPECT_LE((s - last).norm(), smart.radius_m);
+    EXPECT_TRUE(cands.Contains(s));
+  }
+  const auto choice = SmartSeeding(field, cands, last, {}, settings, smart, rng);
+  ASSERT_TRUE(choice.has_value());
+  EXPECT_LE((choice->point - last).norm(), smart.radius_m);
+}
+
+TEST(VisibilityTest, SmartSeedingPicksTheSeedThatSeesAroundTheCorner) {
+  // The evader was last seen at the mouth of a corridor going up from a room; the seed that looks
+  // down the corridor sees the watch points there, one off to the side does not.
+  OccupancyGrid g = Box(300, 300);
+  FillRect(g, 0, 150, 299, 299, Cell::kOccupied);
+  FillRect(g, 130, 150, 169, 298, Cell::kFree);  // corridor up, 40 in wide
+  const VisibilityField field(g);
+  const SeedSettings settings;
+  const ReachableSet reach(field, In(50, 50), settings.passage_clearance_m,
+                           settings.start_radius_m);
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  const Vec2 last = In(150, 160);
+  const std::vector<Vec2> predicted = {In(150, 190), In(150, 220)};
+  const WatchPoints w = MakeWatchPoints(field, last, predicted, SmartSeedingSettings{});
+  const double below = SmartSeedingScore(field, In(150, 110), w.points, w.weights, settings);
+  const double aside = SmartSeedingScore(field, In(95, 120), w.points, w.weights, settings);
+  EXPECT_GT(below, aside);
+  std::mt19937_64 rng(1);
+  const auto choice =
+      SmartSeeding(field, cands, last, predicted, settings, SmartSeedingSettings{}, rng);
+  ASSERT_TRUE(choice.has_value());
+  EXPECT_TRUE(field.LineOfSight(choice->point, predicted[1]));
+}
+
+TEST(VisibilityTest, NoCandidatesGivesNoChoice) {
+  const OccupancyGrid g = Box(20, 20);  // too small for the robot
+  const VisibilityField field(g);
+  const SeedSettings settings;
+  const ReachableSet reach(field, In(10, 10), settings.passage_clearance_m,
+                           settings.start_radius_m);
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  std::mt19937_64 rng(1);
+  EXPECT_FALSE(MaxVisibility(field, cands, settings, rng).has_value());
+  EXPECT_FALSE(MinVisibility(field, cands, settings, rng).has_value());
+}
+
+}  // namespace
+}  // namespace pe::behaviour
