@@ -1,0 +1,160 @@
+#include "agent/planner/evaluation.hpp"
+
+#include <algorithm>
+#include <bit>
+#include <cassert>
+#include <cmath>
+
+namespace pe::planner {
+
+double EarlyTurnTerm::Value(const Path& path) const {
+  double sum = 0.0;
+  const int n = std::min(knots_, path.size - 1);
+  for (int i = 0; i < n; ++i) sum += path.knot_arc_m[i];
+  return sum;
+}
+
+Evaluation::Evaluation(double collision_weight, double arc_weight, double penetration_weight,
+                       int flee_knots)
+    : collision_weight_(collision_weight),
+      arc_weight_(arc_weight),
+      penetration_weight_(penetration_weight) {
+  flee_term_ = AddTerm(std::make_shared<EarlyTurnTerm>(flee_knots), 0.0);
+}
+
+void Evaluation::set_collision_weight(double w) {
+  collision_weight_ = w;
+  ++version_;
+}
+
+void Evaluation::set_arc_weight(double w) {
+  arc_weight_ = w;
+  ++version_;
+}
+
+void Evaluation::set_penetration_weight(double w) {
+  penetration_weight_ = w;
+  ++version_;
+}
+
+void Evaluation::set_flee_weight(double flee_weight) { SetTermWeight(flee_term_, -flee_weight); }
+
+Evaluation::TermId Evaluation::AddTerm(std::shared_ptr<const Term> term, double weight) {
+  assert(term);
+  terms_.push_back({std::move(term), weight});
+  ++version_;
+  return static_cast<TermId>(terms_.size() - 1);
+}
+
+void Evaluation::SetTermWeight(TermId id, double weight) {
+  assert(id >= 0 && id < static_cast<TermId>(terms_.size()) && terms_[id].term);
+  terms_[id].weight = weight;
+  ++version_;
+}
+
+void Evaluation::RemoveTerm(TermId id) {
+  assert(id >= 0 && id < static_cast<TermId>(terms_.size()) && id != flee_term_);
+  terms_[id] = {};
+  ++version_;
+}
+
+double Evaluation::Cost(const Path& path) const {
+  // The paper zeroes the length of a colliding path so that infeasible paths compete on their
+  // collisions, not on their length.
+  double f = (path.collides ? path.penetration_m * penetration_weight_ : path.length_m) +
+             path.collisions * collision_weight_ + path.arc_m * arc_weight_;
+  for (const Weighted& w : terms_) {
+    if (w.term && w.weight != 0.0) f += w.weight * w.term->Value(path);
+  }
+  return f;
+}
+
+Evaluator::Evaluator(const TriangleShape& robot, const FootprintChecker& checker,
+                     const ClearanceMap& map)
+    : apex_m_(robot.apex_distance_m()),
+      checker_(&checker),
+      map_(&map),
+      segments_(std::size_t{1} << kCacheBits),
+      turns_(std::size_t{1} << kCacheBits) {}
+
+namespace {
+
+std::uint64_t Mix(std::uint64_t h, double v) {
+  h ^= std::bit_cast<std::uint64_t>(v) + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+  return h * 0xff51afd7ed558ccdULL;
+}
+
+}  // namespace
+
+FootprintChecker::Hits Evaluator::SegmentCollisions(const Vec2& a, const Vec2& b) {
+  const std::uint64_t h = Mix(Mix(Mix(Mix(1, a.x()), a.y()), b.x()), b.y());
+  SegmentEntry& e = segments_[h >> (64 - kCacheBits)];
+  const std::uint64_t v = map_->version();
+  if (e.version == v && e.ax == a.x() && e.ay == a.y() && e.bx == b.x() && e.by == b.y()) {
+    ++counters_.segment_hits;
+    return e.hits;
+  }
+  ++counters_.segment_checks;
+  e = {a.x(), a.y(), b.x(), b.y(), v, checker_->SegmentCollisions(a, b)};
+  return e.hits;
+}
+
+bool Evaluator::TurnFree(const Vec2& p, double h_in, double h_out) {
+  // Most knots are far from obstacles: one lookup settles them without the cache.
+  const double c = map_->ClearanceLowerBound(p);
+  if (c >= checker_->radii().outer_m) return true;
+  if (c < checker_->radii().inner_m) return false;
+  const std::uint64_t h = Mix(Mix(Mix(Mix(2, p.x()), p.y()), h_in), h_out);
+  TurnEntry& e = turns_[h >> (64 - kCacheBits)];
+  const std::uint64_t v = map_->version();
+  if (e.version == v && e.px == p.x() && e.py == p.y() && e.h_in == h_in && e.h_out == h_out) {
+    ++counters_.turn_hits;
+    return e.free;
+  }
+  ++counters_.turn_checks;
+  e = {p.x(), p.y(), h_in, h_out, v, checker_->TurnFree(p, h_in, h_out)};
+  return e.free;
+}
+
+void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation& evaluation) {
+  assert(path.size >= 2);
+  double h_prev = start_heading_rad;
+  double length = 0.0, arc = 0.0;
+  int collisions = 0;
+  int blocked_cells = 0;
+  path.first_blocked_segment = -1;
+  path.first_blocked_turn = -1;
+  for (int i = 0; i + 1 < path.size; ++i) {
+    const Vec2& a = path.knots[i];
+    const Vec2& b = path.knots[i + 1];
+    const double h = SegmentHeading(path, i, h_prev);
+    const double knot_arc = apex_m_ * std::abs(WrapAngle(h - h_prev));
+    path.knot_arc_m[i] = knot_arc;
+    arc += knot_arc;
+    length += (b - a).norm();
+    if (!TurnFree(a, h_prev, h)) {
+      ++collisions;
+      if (path.first_blocked_turn < 0) path.first_blocked_turn = i;
+    }
+    if (const FootprintChecker::Hits hits = SegmentCollisions(a, b); hits.runs > 0) {
+      collisions += hits.runs;
+      blocked_cells += hits.cells;
+      if (path.first_blocked_segment < 0) path.first_blocked_segment = i;
+    }
+    h_prev = h;
+  }
+  // Arriving at the goal: the triangle stands there facing along the last segment.
+  path.knot_arc_m[path.size - 1] = 0.0;
+  if (!TurnFree(path.goal(), h_prev, h_prev)) {
+    ++collisions;
+    if (path.first_blocked_turn < 0) path.first_blocked_turn = path.size - 1;
+  }
+  path.length_m = length;
+  path.arc_m = arc;
+  path.collisions = collisions;
+  path.penetration_m = blocked_cells * map_->resolution_m();
+  path.collides = collisions > 0;
+  path.cost = evaluation.Cost(path);
+}
+
+}  // namespace pe::planner

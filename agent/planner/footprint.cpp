@@ -1,0 +1,121 @@
+#include "agent/planner/footprint.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pe::planner {
+
+FootprintRadii FootprintRadii::For(const TriangleShape& shape, double margin_m) {
+  const double apex = shape.apex_distance_m();
+  const Vec2 rear(-shape.length_m / 3.0, shape.base_m / 2.0);
+  const double r_rear = rear.norm();
+  FootprintRadii r;
+  r.band_m = shape.base_m / 2.0 + margin_m;
+  r.inner_m = r_rear + margin_m;
+  r.outer_m = std::max(apex, r_rear) + margin_m;
+  // The front edge rear -> apex leaves the r_rear disc again at t* = -2 rear.(apex-rear)/|..|^2.
+  const Vec2 a(apex, 0.0);
+  const Vec2 e = a - rear;
+  const double t = std::clamp(-2.0 * rear.dot(e) / e.squaredNorm(), 0.0, 1.0);
+  const Vec2 q = rear + t * e;
+  // Widened so that the margin holds sideways too.
+  r.beta_rad =
+      apex > r_rear ? std::atan2(std::abs(q.y()), q.x()) + std::asin(margin_m / r.inner_m) : kPi;
+  return r;
+}
+
+namespace {
+
+// Amanatides & Woo over the clearance map's cells (4-connected), like TraverseRay in grid.hpp.
+template <typename Visit>
+void Traverse(const ClearanceMap& map, const Vec2& a, const Vec2& b, Visit&& visit) {
+  const double res = map.resolution_m();
+  const double gx = (a.x() - map.origin().x()) / res;
+  const double gy = (a.y() - map.origin().y()) / res;
+  const Vec2 d = b - a;
+  const double len = d.norm() / res;
+  int ix = static_cast<int>(std::floor(gx));
+  int iy = static_cast<int>(std::floor(gy));
+  if (len <= 0.0) {
+    visit(ix, iy);
+    return;
+  }
+  const double dx = d.x() / (len * res), dy = d.y() / (len * res);
+  const int step_x = dx > 0 ? 1 : -1;
+  const int step_y = dy > 0 ? 1 : -1;
+  constexpr double kInf = 1e300;
+  const double inv_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
+  const double inv_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
+  double t_max_x = dx != 0.0 ? ((step_x > 0 ? (ix + 1 - gx) : (gx - ix)) * inv_x) : kInf;
+  double t_max_y = dy != 0.0 ? ((step_y > 0 ? (iy + 1 - gy) : (gy - iy)) * inv_y) : kInf;
+  double t = 0.0;
+  while (t <= len) {
+    if (visit(ix, iy)) return;
+    if (t_max_x < t_max_y) {
+      t = t_max_x;
+      t_max_x += inv_x;
+      ix += step_x;
+    } else {
+      t = t_max_y;
+      t_max_y += inv_y;
+      iy += step_y;
+    }
+  }
+}
+
+}  // namespace
+
+FootprintChecker::Hits FootprintChecker::SegmentCollisions(const Vec2& a, const Vec2& b) const {
+  Hits hits;
+  bool inside = false;
+  Traverse(*map_, a, b, [&](int ix, int iy) {
+    const bool blocked = map_->BandBlocked(ix, iy);
+    hits.runs += blocked && !inside;
+    hits.cells += blocked;
+    inside = blocked;
+    return false;
+  });
+  return hits;
+}
+
+std::optional<Vec2> FootprintChecker::FirstBlocked(const Vec2& a, const Vec2& b) const {
+  std::optional<Vec2> hit;
+  Traverse(*map_, a, b, [&](int ix, int iy) {
+    if (!map_->BandBlocked(ix, iy)) return false;
+    hit = map_->CellCentre(ix, iy);
+    return true;
+  });
+  return hit;
+}
+
+bool FootprintChecker::TurnFree(const Vec2& p, double h_in_rad, double h_out_rad) const {
+  const double c = map_->ClearanceLowerBound(p);
+  if (c >= radii_.outer_m) return true;
+  if (c < radii_.inner_m) return false;
+  // Only the apex sector can meet an obstacle: look at the occupied cells within outer_m.
+  const double turn = WrapAngle(h_out_rad - h_in_rad);
+  const double mid = h_in_rad + 0.5 * turn;
+  const double half_width = 0.5 * std::abs(turn) + radii_.beta_rad;
+  const double cm = std::cos(mid), sm = std::sin(mid);
+  const double res = map_->resolution_m();
+  const double hd = 0.5 * std::sqrt(2.0) * res;
+  const double reach = radii_.outer_m + hd;
+  const CellIndex lo = map_->WorldToCell(p - Vec2(reach, reach));
+  const CellIndex hi = map_->WorldToCell(p + Vec2(reach, reach));
+  for (int iy = lo.y; iy <= hi.y; ++iy) {
+    for (int ix = lo.x; ix <= hi.x; ++ix) {
+      if (!map_->Occupied(ix, iy)) continue;
+      const Vec2 v = map_->CellCentre(ix, iy) - p;
+      const double rc = v.norm();
+      if (rc - hd > radii_.outer_m) continue;
+      if (rc <= hd) return false;
+      const double pad = std::asin(hd / rc);
+      // Angle of the cell centre relative to the sector's middle.
+      const double rel = std::atan2(-sm * v.x() + cm * v.y(), cm * v.x() + sm * v.y());
+      if (std::abs(rel) <= half_width + pad) return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace pe::planner

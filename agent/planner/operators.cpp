@@ -1,0 +1,211 @@
+#include "agent/planner/operators.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+namespace pe::planner {
+
+const char* OpName(Op op) {
+  switch (op) {
+    case Op::kInsert:
+      return "insert";
+    case Op::kDelete:
+      return "delete";
+    case Op::kPerturbSmall:
+      return "perturb_small";
+    case Op::kPerturbLarge:
+      return "perturb_large";
+    case Op::kSwap:
+      return "swap";
+    case Op::kSmooth:
+      return "smooth";
+    case Op::kRepair:
+      return "repair";
+    case Op::kCrossover:
+      return "crossover";
+  }
+  return "?";
+}
+
+namespace {
+
+int UniformInt(std::mt19937_64& rng, int lo, int hi) {
+  return std::uniform_int_distribution<int>(lo, hi)(rng);
+}
+
+double Gauss(std::mt19937_64& rng, double sigma) {
+  return std::normal_distribution<double>(0.0, sigma)(rng);
+}
+
+// Distance from `from` along `dir` (starting at start_m) to the first point whose clearance
+// allows a knot (a free turn disc), or a negative value when there is none within the map.
+double MarchToClear(const OperatorContext& ctx, const Vec2& from, const Vec2& dir, double start_m) {
+  const double step = ctx.map->resolution_m();
+  const double need = ctx.checker->radii().outer_m;
+  const double max_m = (ctx.hi - ctx.lo).norm();
+  for (double d = start_m; d <= max_m; d += step) {
+    const Vec2 q = from + d * dir;
+    if (q != ctx.Clamp(q)) return -1.0;
+    if (ctx.map->ClearanceLowerBound(q) >= need) return d;
+  }
+  return -1.0;
+}
+
+// Index of the interior knot closest to q, if one lies within tol_m.
+int FindKnot(const Path& path, const Vec2& q, double tol_m) {
+  int best = -1;
+  double best_d = tol_m;
+  for (int j = 1; j + 1 < path.size; ++j) {
+    const double d = (path.knots[j] - q).norm();
+    if (d <= best_d) {
+      best = j;
+      best_d = d;
+    }
+  }
+  return best;
+}
+
+bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
+  const Vec2 a = path.knots[seg];
+  const Vec2 b = path.knots[seg + 1];
+  const auto hit = ctx.checker->FirstBlocked(a, b);
+  if (!hit) return false;
+  const Vec2 d = b - a;
+  if (d.squaredNorm() < 1e-18) return false;
+  const Vec2 perp = Vec2(-d.y(), d.x()).normalized();
+  const PlannerSettings& s = *ctx.settings;
+  RepairMemory& m = path.repair;
+  if (m.active && (*hit - m.anchor).norm() <= s.repair_memory_radius_m) {
+    // Progressive modification: the obstacle turned out bigger than it looked last time.
+    const Vec2 old_knot = m.anchor + m.distance_m * m.direction;
+    const double march = MarchToClear(ctx, m.anchor, m.direction, m.distance_m);
+    const double dist =
+        std::max(m.distance_m * s.repair_growth, march < 0 ? 0.0 : march + s.repair_step_m);
+    const Vec2 q = ctx.Clamp(m.anchor + dist * m.direction);
+    const int j = FindKnot(path, old_knot, 1e-6);
+    if (j >= 0) {
+      path.knots[j] = q;
+    } else if (!InsertAt(path, seg + 1, q, s.max_knots)) {
+      return false;
+    }
+    m.distance_m = dist;
+    ++m.attempts;
+    return true;
+  }
+  // A fresh repair: push sideways, towards rising clearance when the field tells which side.
+  const double side_hint = ctx.map->Gradient(*hit).dot(perp);
+  const double side = side_hint > 0   ? 1.0
+                      : side_hint < 0 ? -1.0
+                                      : (UniformInt(*ctx.rng, 0, 1) ? 1.0 : -1.0);
+  const Vec2 dir = side * perp;
+  const double march = MarchToClear(ctx, *hit, dir, 0.0);
+  if (march < 0) return false;
+  const double dist = march + s.repair_step_m;
+  const Vec2 q = ctx.Clamp(*hit + dist * dir);
+  if (!InsertAt(path, seg + 1, q, s.max_knots)) {
+    // Full path: move the nearer interior end of the segment instead.
+    const int j = seg + 1 < path.size - 1 ? seg + 1 : seg;
+    if (j <= 0) return false;
+    path.knots[j] = q;
+  }
+  m = {true, *hit, dir, dist, 1};
+  return true;
+}
+
+bool RepairTurn(Path& path, int knot, const OperatorContext& ctx) {
+  if (knot <= 0 || knot >= path.size - 1) return false;  // the robot and the goal stay put
+  const Vec2 p = path.knots[knot];
+  Vec2 g = ctx.map->Gradient(p);
+  if (g.squaredNorm() < 1e-18) {
+    const double ang = std::uniform_real_distribution<double>(-kPi, kPi)(*ctx.rng);
+    g = Vec2(std::cos(ang), std::sin(ang));
+  }
+  const Vec2 dir = g.normalized();
+  const double march = MarchToClear(ctx, p, dir, 0.0);
+  if (march < 0) return false;
+  path.knots[knot] = ctx.Clamp(p + (march + ctx.settings->repair_step_m) * dir);
+  return true;
+}
+
+}  // namespace
+
+bool InsertAt(Path& path, int at, const Vec2& p, int max_knots) {
+  if (path.size >= std::min(max_knots, kMaxKnots) || at < 1 || at > path.size - 1) return false;
+  for (int j = path.size; j > at; --j) path.knots[j] = path.knots[j - 1];
+  path.knots[at] = p;
+  ++path.size;
+  return true;
+}
+
+bool RemoveAt(Path& path, int at) {
+  if (at < 1 || at > path.size - 2) return false;
+  for (int j = at; j + 1 < path.size; ++j) path.knots[j] = path.knots[j + 1];
+  --path.size;
+  return true;
+}
+
+bool InsertKnot(Path& path, const OperatorContext& ctx) {
+  const PlannerSettings& s = *ctx.settings;
+  if (path.size >= s.max_knots) return false;
+  const int seg = UniformInt(*ctx.rng, 0, path.size - 2);
+  const Vec2 a = path.knots[seg];
+  const Vec2 b = path.knots[seg + 1];
+  const Vec2 d = b - a;
+  const double len = d.norm();
+  if (len < 2.0 * s.min_knot_spacing_m) return false;
+  const double t = std::uniform_real_distribution<double>(0.25, 0.75)(*ctx.rng);
+  const Vec2 perp(-d.y() / len, d.x() / len);
+  const Vec2 q = ctx.Clamp(a + t * d + Gauss(*ctx.rng, s.insert_offset_m) * perp);
+  return InsertAt(path, seg + 1, q, s.max_knots);
+}
+
+bool DeleteKnot(Path& path, const OperatorContext& ctx) {
+  if (path.size <= 2) return false;
+  return RemoveAt(path, UniformInt(*ctx.rng, 1, path.size - 2));
+}
+
+bool PerturbKnot(Path& path, double sigma_m, const OperatorContext& ctx) {
+  if (path.size <= 2) return false;
+  const int j = UniformInt(*ctx.rng, 1, path.size - 2);
+  const double dx = Gauss(*ctx.rng, sigma_m);
+  const double dy = Gauss(*ctx.rng, sigma_m);
+  path.knots[j] = ctx.Clamp(path.knots[j] + Vec2(dx, dy));
+  return true;
+}
+
+bool SwapKnots(Path& path, const OperatorContext& ctx) {
+  if (path.size < 4) return false;
+  const int j = UniformInt(*ctx.rng, 1, path.size - 3);
+  std::swap(path.knots[j], path.knots[j + 1]);
+  return true;
+}
+
+bool SmoothCorner(Path& path, const OperatorContext& ctx) {
+  if (path.size <= 2) return false;
+  const int j = UniformInt(*ctx.rng, 1, path.size - 2);
+  const Vec2 mid = 0.5 * (path.knots[j - 1] + path.knots[j + 1]);
+  const double u = std::uniform_real_distribution<double>(0.2, 1.0)(*ctx.rng);
+  path.knots[j] = ctx.Clamp(path.knots[j] + u * (mid - path.knots[j]));
+  return true;
+}
+
+bool RepairCollision(Path& path, const OperatorContext& ctx) {
+  if (!path.collides) return false;
+  if (path.first_blocked_segment >= 0) return RepairSegment(path, path.first_blocked_segment, ctx);
+  return RepairTurn(path, path.first_blocked_turn, ctx);
+}
+
+bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx) {
+  const int i = UniformInt(*ctx.rng, 1, a.size - 1);  // a[0, i)
+  const int j = UniformInt(*ctx.rng, 1, b.size - 1);  // b[j, end)
+  const int n = i + (b.size - j);
+  if (n > ctx.settings->max_knots || n > kMaxKnots) return false;
+  child = a;
+  for (int k = j; k < b.size; ++k) child.knots[i + k - j] = b.knots[k];
+  child.size = n;
+  child.knots[0] = a.knots[0];  // same robot position in every path
+  return true;
+}
+
+}  // namespace pe::planner

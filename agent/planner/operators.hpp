@@ -1,0 +1,66 @@
+#pragma once
+// The planner's mutation operators (paper section II, after EP/N). Each takes a path (a copy of a
+// parent), changes it, and returns false when it does not apply (then the path is unchanged).
+// All keep knot 0 (the robot) and the last knot (the goal) in place, keep 2 <= size <= max_knots,
+// and keep interior knots inside the bounds of the context.
+
+#include <array>
+#include <random>
+
+#include "agent/planner/clearance_map.hpp"
+#include "agent/planner/footprint.hpp"
+#include "agent/planner/path.hpp"
+#include "agent/planner/settings.hpp"
+
+namespace pe::planner {
+
+enum class Op : int {
+  kInsert = 0,
+  kDelete,
+  kPerturbSmall,
+  kPerturbLarge,
+  kSwap,
+  kSmooth,
+  kRepair,
+  kCrossover,
+};
+inline constexpr int kOpCount = 8;
+const char* OpName(Op op);
+
+struct OperatorContext {
+  const PlannerSettings* settings;
+  const FootprintChecker* checker;
+  const ClearanceMap* map;
+  Vec2 lo;  // interior knots stay in [lo, hi]
+  Vec2 hi;
+  std::mt19937_64* rng;
+
+  Vec2 Clamp(const Vec2& p) const { return p.cwiseMax(lo).cwiseMin(hi); }
+};
+
+// Primitive edits (no randomness): insert `p` before index `at` (1 <= at <= size-1); remove the
+// interior knot `at`. Return false when the size limit forbids it.
+bool InsertAt(Path& path, int at, const Vec2& p, int max_knots);
+bool RemoveAt(Path& path, int at);
+
+// A new knot near the middle of a random segment, offset sideways.
+bool InsertKnot(Path& path, const OperatorContext& ctx);
+// Removes a random interior knot.
+bool DeleteKnot(Path& path, const OperatorContext& ctx);
+// Moves a random interior knot by a Gaussian step of sigma_m in x and y.
+bool PerturbKnot(Path& path, double sigma_m, const OperatorContext& ctx);
+// Swaps two adjacent interior knots.
+bool SwapKnots(Path& path, const OperatorContext& ctx);
+// Moves a random interior knot part of the way towards the midpoint of its neighbours.
+bool SmoothCorner(Path& path, const OperatorContext& ctx);
+// Repairs the first collision of an evaluated path: the knot at a blocked segment's first blocked
+// cell (new, or the one a previous repair placed) is pushed sideways off the obstacle until its
+// turn is clear in the current belief; a blocked interior turn pushes its knot uphill in
+// clearance. Progressive modification: a collision within repair_memory_radius_m of the
+// remembered anchor is pushed the same way, at least repair_growth times further than before, so
+// that the path spirals off an obstacle that is revealed bit by bit.
+bool RepairCollision(Path& path, const OperatorContext& ctx);
+// One-point crossover: child = a's knots before a random cut + b's knots from a random cut on.
+bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx);
+
+}  // namespace pe::planner

@@ -1,0 +1,277 @@
+#include "agent/planner/planner.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+
+namespace pe::planner {
+namespace {
+
+double DistToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  const double t = l2 > 0 ? std::clamp((p - a).dot(d) / l2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * d)).norm();
+}
+
+const PlannerSettings& Validated(const PlannerSettings& s) {
+  ValidatePlannerSettings(s);
+  return s;
+}
+
+}  // namespace
+
+Planner::Planner(const PlannerSettings& settings, const TriangleShape& robot, std::uint64_t seed)
+    : settings_(Validated(settings)),
+      robot_(robot),
+      rng_(seed),
+      clearance_(FootprintRadii::For(robot, settings.clearance_margin_m).outer_m,
+                 FootprintRadii::For(robot, settings.clearance_margin_m).band_m),
+      checker_(FootprintRadii::For(robot, settings.clearance_margin_m), clearance_),
+      evaluator_(robot, checker_, clearance_),
+      evaluation_(settings.collision_weight, settings.arc_weight, settings.penetration_weight,
+                  settings.flee_knots),
+      ctx_{&settings_, &checker_, &clearance_, Vec2::Zero(), Vec2::Zero(), &rng_} {
+  credit_.fill(0.5);
+}
+
+void Planner::SetStart(const Pose2& pose) {
+  start_ = pose;
+  has_start_ = true;
+  const Vec2 p = pose.position();
+  for (Path& path : population_) {
+    path.knots[0] = p;
+    while (path.size > 2) {
+      const Vec2& k1 = path.knots[1];
+      const Vec2& k2 = path.knots[2];
+      const double d1 = (p - k1).norm();
+      const bool reached = d1 < settings_.knot_reached_m;
+      const bool passed = (p - k1).dot(k2 - k1) > 0.0 && DistToSegment(p, k1, k2) < d1;
+      if (!reached && !passed) break;
+      RemoveAt(path, 1);
+    }
+  }
+  dirty_ = true;
+}
+
+void Planner::SetGoal(const Vec2& goal) {
+  goal_ = goal;
+  has_goal_ = true;
+  for (Path& path : population_) path.knots[path.size - 1] = goal;
+  dirty_ = true;
+}
+
+void Planner::NotifyOccupied(std::span<const CellIndex> cells) {
+  if (clearance_.built() && !rebuild_) clearance_.MarkOccupied(cells);
+}
+
+void Planner::NotifyFreed(const OccupancyGrid& belief, std::span<const CellIndex> cells) {
+  if (clearance_.Matches(belief) && !rebuild_) clearance_.MarkFreed(belief, cells);
+}
+
+void Planner::Prepare(const OccupancyGrid& belief) {
+  assert(has_start_ && has_goal_);
+  if (rebuild_ || !clearance_.Matches(belief)) {
+    clearance_.Rebuild(belief);
+    rebuild_ = false;
+    const double band = checker_.radii().band_m;
+    ctx_.lo = belief.origin() + Vec2(band, band);
+    ctx_.hi = belief.origin() + Vec2(belief.width_m() - band, belief.height_m() - band);
+  }
+  if (population_.empty()) Initialise();
+  if (dirty_ || seen_map_version_ != clearance_.version() ||
+      seen_eval_version_ != evaluation_.version()) {
+    Reevaluate();
+  }
+}
+
+Path Planner::RandomPath() {
+  Path path;
+  path.knots[0] = start_.position();
+  path.size = 1;
+  const Vec2 s = start_.position();
+  const Vec2 d = goal_ - s;
+  const double len = d.norm();
+  const Vec2 perp = len > 0 ? Vec2(-d.y() / len, d.x() / len) : Vec2(0, 1);
+  const int n = std::uniform_int_distribution<int>(settings_.initial_knots_max > 0 ? 1 : 0,
+                                                   settings_.initial_knots_max)(rng_);
+  std::array<double, kMaxKnots> ts{};
+  for (int i = 0; i < n; ++i) {
+    // Insertion sort keeps the knots in order along the line.
+    const double t = std::uniform_real_distribution<double>(0.05, 0.95)(rng_);
+    int j = i;
+    for (; j > 0 && ts[j - 1] > t; --j) ts[j] = ts[j - 1];
+    ts[j] = t;
+  }
+  // Knots scattered about the straight line (a wide band: the planner must find its own way).
+  std::normal_distribution<double> side(0.0, 0.3 * len + 0.1);
+  for (int i = 0; i < n; ++i) {
+    path.knots[path.size++] = ctx_.Clamp(s + ts[i] * d + side(rng_) * perp);
+  }
+  path.knots[path.size++] = goal_;
+  return path;
+}
+
+void Planner::Initialise() {
+  population_.clear();
+  population_.reserve(settings_.population);
+  Path straight;
+  straight.knots[0] = start_.position();
+  straight.knots[1] = goal_;
+  straight.size = 2;
+  population_.push_back(straight);
+  while (static_cast<int>(population_.size()) < settings_.population) {
+    population_.push_back(RandomPath());
+  }
+  best_ = 0;
+  dirty_ = true;
+}
+
+void Planner::Reevaluate() {
+  for (Path& path : population_) evaluator_.Evaluate(path, start_.theta, evaluation_);
+  seen_map_version_ = clearance_.version();
+  seen_eval_version_ = evaluation_.version();
+  dirty_ = false;
+  int top = 0;
+  for (int i = 1; i < static_cast<int>(population_.size()); ++i) {
+    if (Better(population_[i], population_[top])) top = i;
+  }
+  ConsiderBest(top);
+}
+
+void Planner::ConsiderBest(int candidate) {
+  if (candidate == best_) return;
+  const Path& cand = population_[candidate];
+  const Path& best = population_[best_];
+  if (!Better(cand, best)) return;
+  const double h_best = SegmentHeading(best, 0, start_.theta);
+  const double h_cand = SegmentHeading(cand, 0, start_.theta);
+  const double turn = std::abs(WrapAngle(h_cand - h_best));
+  // Hysteresis: a feasible path that would swing the robot round must be clearly better.
+  const bool jerky = turn > settings_.switch_heading_rad;
+  if (jerky && !best.collides && cand.cost > best.cost - settings_.switch_margin_m) {
+    ++stats_.switches_held_back;
+    return;
+  }
+  best_ = candidate;
+  ++stats_.best_switches;
+  if (jerky) ++stats_.jerky_switches;
+  stats_.last_switch_heading_change_rad = turn;
+}
+
+Op Planner::PickOp() {
+  // EP/N-style adaptive choice: probability follows each operator's recent success rate, with a
+  // floor so that no operator dies out.
+  double sum = 0.0;
+  for (double c : credit_) sum += c;
+  const double floor = settings_.min_op_probability;
+  const double scale = 1.0 - kOpCount * floor;
+  std::array<double, kOpCount> p{};
+  for (int i = 0; i < kOpCount; ++i) {
+    p[i] = floor + scale * (sum > 0 ? credit_[i] / sum : 1.0 / kOpCount);
+  }
+  double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
+  for (int i = 0; i < kOpCount - 1; ++i) {
+    if (u < p[i]) return static_cast<Op>(i);
+    u -= p[i];
+  }
+  return static_cast<Op>(kOpCount - 1);
+}
+
+int Planner::Tournament() {
+  const int n = static_cast<int>(population_.size());
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  const int a = pick(rng_);
+  const int b = pick(rng_);
+  return Better(population_[b], population_[a]) ? b : a;
+}
+
+int Planner::Worst() const {
+  int worst = best_ == 0 ? 1 : 0;
+  for (int i = 0; i < static_cast<int>(population_.size()); ++i) {
+    if (i != best_ && Better(population_[worst], population_[i])) worst = i;
+  }
+  return worst;
+}
+
+void Planner::Cycle() {
+  ++stats_.cycles;
+  const Op op = PickOp();
+  const int parent = Tournament();
+  child_ = population_[parent];
+  bool applied = false;
+  switch (op) {
+    case Op::kInsert:
+      applied = InsertKnot(child_, ctx_);
+      break;
+    case Op::kDelete:
+      applied = DeleteKnot(child_, ctx_);
+      break;
+    case Op::kPerturbSmall:
+      applied = PerturbKnot(child_, settings_.small_step_m, ctx_);
+      break;
+    case Op::kPerturbLarge:
+      applied = PerturbKnot(child_, settings_.large_step_m, ctx_);
+      break;
+    case Op::kSwap:
+      applied = SwapKnots(child_, ctx_);
+      break;
+    case Op::kSmooth:
+      applied = SmoothCorner(child_, ctx_);
+      break;
+    case Op::kRepair:
+      applied = RepairCollision(child_, ctx_);
+      break;
+    case Op::kCrossover: {
+      const int other = Tournament();
+      applied = Crossover(population_[parent], population_[other], child_, ctx_);
+      break;
+    }
+  }
+  const int k = static_cast<int>(op);
+  ++stats_.op_uses[k];
+  bool improved = false;
+  if (applied) {
+    evaluator_.Evaluate(child_, start_.theta, evaluation_);
+    improved = Better(child_, population_[parent]);
+  }
+  const double decay = settings_.credit_decay;
+  credit_[k] = decay * credit_[k] + (1.0 - decay) * (improved ? 1.0 : 0.0);
+  if (!applied) return;
+  if (improved) ++stats_.op_improvements[k];
+  const int worst = Worst();
+  if (Better(population_[worst], child_)) return;
+  population_[worst] = child_;
+  ++stats_.children_accepted;
+  ConsiderBest(worst);
+}
+
+void Planner::RunCycles(const OccupancyGrid& belief, int cycles) {
+  if (!has_start_ || !has_goal_) return;
+  Prepare(belief);
+  for (int i = 0; i < cycles; ++i) Cycle();
+}
+
+void Planner::RunUntil(const OccupancyGrid& belief, const std::function<bool()>& out_of_time) {
+  if (!has_start_ || !has_goal_) return;
+  Prepare(belief);
+  while (!out_of_time()) {
+    for (int i = 0; i < 8; ++i) Cycle();
+  }
+}
+
+PlannerStats Planner::stats() const {
+  PlannerStats s = stats_;
+  double sum = 0.0;
+  for (double c : credit_) sum += c;
+  const double floor = settings_.min_op_probability;
+  for (int i = 0; i < kOpCount; ++i) {
+    s.op_probability[i] =
+        floor + (1.0 - kOpCount * floor) * (sum > 0 ? credit_[i] / sum : 1.0 / kOpCount);
+  }
+  s.map_version = clearance_.version();
+  s.evaluator = evaluator_.counters();
+  return s;
+}
+
+}  // namespace pe::planner

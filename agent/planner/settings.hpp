@@ -1,0 +1,51 @@
+#pragma once
+// Settings of the evolutionary path planner. Every field has its unit, range and default; the YAML
+// loader enforces the ranges and names the file and field on bad input.
+
+#include <string>
+
+#include "common/yaml_fields.hpp"
+
+namespace pe::planner {
+
+struct PlannerSettings {
+  // Population and path size.
+  int population = 16;        // [2, 256] paths kept
+  int max_knots = 24;         // [3, 32] knots per path, start and goal included
+  int initial_knots_max = 3;  // [0, 8] random interior knots of a fresh path
+
+  // Evaluation F = sum seg lengths + C * C_w + (sum arc lengths) * A_w (+ behaviour terms).
+  double collision_weight = 10.0;   // C_w [0, 1e6] metres-equivalent per collision
+  double arc_weight = 0.02;         // A_w [-100, 100] per metre of apex arc
+  double penetration_weight = 1.0;  // P_w [0, 1e6] per metre inside obstacles (colliding paths)
+  int flee_knots = 2;               // [1, 8] knots the flee (early turn) term looks at
+
+  // Footprint check: extra clearance beyond the robot's exact sweep [m], [0, 0.2].
+  double clearance_margin_m = 0.005;
+
+  // Operators.
+  double small_step_m = 0.05;           // [1e-4, 2] sigma of a small knot perturbation
+  double large_step_m = 0.6;            // [1e-3, 20] sigma of a large knot perturbation
+  double insert_offset_m = 0.3;         // [0, 20] sigma of an inserted knot's sideways offset
+  double min_knot_spacing_m = 0.05;     // [0, 2] no knot is inserted into a shorter segment
+  double repair_step_m = 0.1;           // [1e-3, 5] first push beyond the needed clearance
+  double repair_growth = 1.5;           // [1, 10] a remembered repair pushes this much further
+  double repair_memory_radius_m = 1.5;  // [0, 50] a new collision this close reuses the memory
+
+  // Adaptive operator choice (EP/N style credit).
+  double credit_decay = 0.98;        // [0, 1) per use of the operator
+  double min_op_probability = 0.03;  // [0, 0.125]
+
+  // Following the robot and switching paths.
+  double knot_reached_m = 0.1;      // [0, 5] a knot this close to the robot is dropped
+  double switch_heading_rad = 0.1;  // [0, pi] first-segment turn that counts as a jerk
+  double switch_margin_m = 0.05;    // [0, 100] a jerky switch must gain at least this much F
+};
+
+// Reads the optional fields of `view` (defaults as above); throws InputError naming file and field.
+PlannerSettings LoadPlannerSettings(const YamlView& view);
+
+// Throws InputError("<where>: <field>: ...") when a field is out of range.
+void ValidatePlannerSettings(const PlannerSettings& s, const std::string& where = "planner");
+
+}  // namespace pe::planner

@@ -1,0 +1,12 @@
+pe_add_gtest(test_planner clearance_map_test.cpp footprint_test.cpp evaluation_test.cpp
+  operators_test.cpp planner_test.cpp LIBS pe_planner)
+
+# Speed: planning cycles per second (Google Benchmark), built into bin/.
+if(PE_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_planner bench_planner.cpp)
+    target_link_libraries(bench_planner PRIVATE pe_planner benchmark::benchmark)
+    set_target_properties(bench_planner PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+  endif()
+endif()

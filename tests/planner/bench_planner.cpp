@@ -1,0 +1,104 @@
+// Planning cycles per second for a population of 16 on a 600x600 grid (1 inch cells) that holds
+// an arena-like obstacle field (seeded rectangles, about a fifth of the cells occupied).
+//   bench_planner [--benchmark_...]   counter: cycles_per_second
+#include <benchmark/benchmark.h>
+
+#include "agent/planner/obstacle_field.hpp"
+#include "agent/planner/planner.hpp"
+
+namespace {
+
+using pe::Vec2;
+using pe::planner::Planner;
+using pe::planner::PlannerSettings;
+
+constexpr double kIn = pe::kMetresPerInch;
+
+pe::OccupancyGrid BenchMap() {
+  pe::planner::ObstacleFieldSpec spec;
+  spec.keep_clear = {Vec2(36 * kIn, 36 * kIn), Vec2(564 * kIn, 36 * kIn),
+                     Vec2(36 * kIn, 564 * kIn)};
+  return pe::planner::MakeObstacleField(spec, 7);
+}
+
+double OccupiedFraction(const pe::OccupancyGrid& g) {
+  std::size_t n = 0;
+  for (pe::Cell c : g.cells()) n += c == pe::Cell::kOccupied;
+  return static_cast<double>(n) / g.cells().size();
+}
+
+// Steady planning against a fixed belief (the planner's inner loop).
+void BM_PlanningCycles(benchmark::State& state) {
+  const pe::OccupancyGrid belief = BenchMap();
+  PlannerSettings settings;
+  settings.population = static_cast<int>(state.range(0));
+  Planner planner(settings, pe::TriangleShape{}, 1);
+  planner.SetStart({564 * kIn, 36 * kIn, 2.0});
+  planner.SetGoal(Vec2(36 * kIn, 564 * kIn));
+  planner.RunCycles(belief, 1000);  // past the random start
+  constexpr int kCycles = 25;       // one lockstep tick's budget
+  for (auto _ : state) {
+    planner.RunCycles(belief, kCycles);
+    benchmark::DoNotOptimize(planner.BestCost());
+  }
+  state.counters["cycles_per_second"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * kCycles, benchmark::Counter::kIsRate);
+  state.counters["population"] = settings.population;
+  state.counters["cycles_per_tick"] = kCycles;
+  state.counters["occupied_fraction"] = OccupiedFraction(belief);
+  state.counters["best_feasible"] = planner.BestFeasible();
+  state.counters["best_length_in"] = planner.Best().length_m / kIn;
+}
+BENCHMARK(BM_PlanningCycles)->Arg(16)->Unit(benchmark::kMicrosecond);
+
+// A whole tick as the firmware runs it: a few new occupied cells, the start moves along the best
+// path, then 25 cycles. Includes re-evaluating the population after each map change.
+void BM_PlanningTicks(benchmark::State& state) {
+  const pe::OccupancyGrid truth = BenchMap();
+  pe::OccupancyGrid belief(truth.width(), truth.height(), truth.resolution_m(), truth.origin());
+  std::vector<pe::CellIndex> occupied;
+  for (int iy = 0; iy < truth.height(); ++iy) {
+    for (int ix = 0; ix < truth.width(); ++ix) {
+      if (truth.At(ix, iy) == pe::Cell::kOccupied) occupied.push_back({ix, iy});
+    }
+  }
+  // Start with most of the obstacles known; reveal the rest a few cells per tick.
+  std::mt19937_64 rng(3);
+  std::shuffle(occupied.begin(), occupied.end(), rng);
+  std::size_t next = occupied.size() / 2;
+  for (std::size_t i = 0; i < next; ++i) belief.Set(occupied[i], pe::Cell::kOccupied);
+  PlannerSettings settings;
+  Planner planner(settings, pe::TriangleShape{}, 1);
+  pe::Pose2 pose{564 * kIn, 36 * kIn, 2.0};
+  planner.SetStart(pose);
+  planner.SetGoal(Vec2(36 * kIn, 564 * kIn));
+  planner.RunCycles(belief, 1000);
+  constexpr int kCycles = 25;
+  constexpr int kCellsPerTick = 8;
+  for (auto _ : state) {
+    const std::size_t end = std::min(next + kCellsPerTick, occupied.size());
+    const std::span<const pe::CellIndex> fresh(occupied.data() + next, end - next);
+    for (const pe::CellIndex& c : fresh) belief.Set(c, pe::Cell::kOccupied);
+    planner.NotifyOccupied(fresh);
+    next = end == occupied.size() ? occupied.size() / 2 : end;
+    // Creep 1/20 s at 30 in/s towards the first knot.
+    const Vec2 to = planner.Best().knots[1] - pose.position();
+    if (to.norm() > 0.05) {
+      const Vec2 step = to.normalized() * 0.0381;
+      pose = {pose.x + step.x(), pose.y + step.y(), std::atan2(to.y(), to.x())};
+      planner.SetStart(pose);
+    }
+    planner.RunCycles(belief, kCycles);
+    benchmark::DoNotOptimize(planner.BestCost());
+  }
+  state.counters["cycles_per_second"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * kCycles, benchmark::Counter::kIsRate);
+  state.counters["population"] = settings.population;
+  state.counters["cycles_per_tick"] = kCycles;
+  state.counters["cells_per_tick"] = kCellsPerTick;
+}
+BENCHMARK(BM_PlanningTicks)->Unit(benchmark::kMicrosecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
