@@ -238,6 +238,19 @@ double VisibilityField::ClearanceM(const Vec2& p) const {
                     static_cast<int>(std::floor((p.y() - origin_.y()) * inv_res)));
 }
 
+std::vector<std::uint8_t> VisibilityField::ClearMask(double clearance_m) const {
+  // ClearanceM >= c  <=>  centre distance >= c / res + sqrt(2) / 2 (and the cell not blocking).
+  const float need = static_cast<float>(std::max(clearance_m / res_m_ + 0.5 * kSqrt2, 1e-6));
+  std::vector<std::uint8_t> mask(static_cast<std::size_t>(width_) * height_);
+  const std::size_t pw = static_cast<std::size_t>(width_) + 2;
+  for (int iy = 0; iy < height_; ++iy) {
+    const float* row = dist_.data() + (iy + 1) * pw + 1;
+    std::uint8_t* out = mask.data() + static_cast<std::size_t>(iy) * width_;
+    for (int ix = 0; ix < width_; ++ix) out[ix] = row[ix] >= need ? 1 : 0;
+  }
+  return mask;
+}
+
 ReachableSet::ReachableSet(const VisibilityField& field, const Vec2& start,
                            double passage_clearance_m, double start_radius_m)
     : width_(field.width()), height_(field.height()) {
@@ -247,9 +260,8 @@ ReachableSet::ReachableSet(const VisibilityField& field, const Vec2& start,
     return static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) +
            static_cast<std::size_t>(ix);
   };
-  const auto passable = [&](int ix, int iy) {
-    return field.ClearanceM(ix, iy) >= passage_clearance_m;
-  };
+  const std::vector<std::uint8_t> clear = field.ClearMask(passage_clearance_m);
+  const auto passable = [&](int ix, int iy) { return clear[index(ix, iy)] != 0; };
   std::vector<CellIndex> queue;
   const auto push = [&](int ix, int iy) {
     if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return;
@@ -288,12 +300,12 @@ SeedCandidates::SeedCandidates(const VisibilityField& field, const ReachableSet&
     : field_(&field) {
   const int w = field.width();
   const int h = field.height();
-  is_candidate_.assign(static_cast<std::size_t>(w) * static_cast<std::size_t>(h), 0);
+  is_candidate_ = field.ClearMask(seed_clearance_m);
   for (int iy = 0; iy < h; ++iy) {
     for (int ix = 0; ix < w; ++ix) {
-      if (!reach.Reachable(ix, iy) || field.ClearanceM(ix, iy) < seed_clearance_m) continue;
-      is_candidate_[static_cast<std::size_t>(iy) * w + ix] = 1;
-      cells_.push_back({ix, iy});
+      std::uint8_t& c = is_candidate_[static_cast<std::size_t>(iy) * w + ix];
+      c = c && reach.Reachable(ix, iy) ? 1 : 0;
+      if (c) cells_.push_back({ix, iy});
     }
   }
 }

@@ -65,6 +65,8 @@ class VisibilityField {
   // [m]; 0 for a blocking cell.
   double ClearanceM(int ix, int iy) const;
   double ClearanceM(const Vec2& p) const;
+  // Per cell (row-major, width x height): 1 where ClearanceM >= clearance_m.
+  std::vector<std::uint8_t> ClearMask(double clearance_m) const;
 
  private:
   // Distance (in cells) from a cell centre to the nearest blocking cell centre, with the map's

@@ -1,0 +1,95 @@
+#include "agent/behaviour/evader.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pe::behaviour {
+
+EvaderBehaviour::EvaderBehaviour(const Vec2& goal, const EvaderSettings& settings)
+    : goal_(goal),
+      settings_(settings),
+      rng_(settings.seed),
+      clock_(kModeNames.size()),
+      rechoose_(settings.rechoose_hz) {}
+
+BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
+  if (in.other_seen) last_seen_s_ = in.now_s;
+  const auto finish = [&] {
+    clock_.Update(in.now_s, static_cast<int>(mode_));
+    return Output();
+  };
+  if (mode_ == EvaderMode::kRandomWalk) {
+    if (in.now_s < random_walk_until_s_) return finish();
+    mode_ = mode_before_walk_;
+    hide_.reset();  // the hiding point may be what trapped us
+  } else if (in.stuck) {
+    mode_before_walk_ = mode_;
+    mode_ = EvaderMode::kRandomWalk;
+    random_walk_until_s_ = in.now_s + settings_.random_walk_s;
+    return finish();
+  }
+
+  const Vec2 here = in.pose.position();
+  // "He has seen me too": flee when the pursuer is in sight and nearer than the goal.
+  const bool threat = in.other_seen && (*in.other_seen - here).norm() < (goal_ - here).norm();
+  const double unseen_s = last_seen_s_ < 0.0 ? 1e300 : in.now_s - last_seen_s_;
+  switch (mode_) {
+    case EvaderMode::kGoToGoal:
+      if (threat) mode_ = EvaderMode::kFlee;
+      break;
+    case EvaderMode::kFlee:
+      if (!in.other_seen && unseen_s >= settings_.sight_lost_s) {
+        mode_ = EvaderMode::kEvade;
+        hide_.reset();
+      }
+      break;
+    case EvaderMode::kEvade:
+      if (threat) {
+        mode_ = EvaderMode::kFlee;
+      } else if (unseen_s >= settings_.resume_after_s) {
+        mode_ = EvaderMode::kGoToGoal;
+        hide_.reset();
+      }
+      break;
+    case EvaderMode::kRandomWalk:
+      break;
+  }
+  if (mode_ == EvaderMode::kEvade) UpdateHidingPoint(in);
+  return finish();
+}
+
+void EvaderBehaviour::UpdateHidingPoint(const BehaviourInput& in) {
+  if (!rechoose_.Ready(in.now_s)) return;
+  rechoose_.Fire(in.now_s);
+  const bool map_changed = fields_.Update(in.belief);
+  const VisibilityField& field = fields_.field();
+  const SeedSettings& ss = settings_.seeds;
+  const Vec2 here = in.pose.position();
+  const ReachableSet reach(field, here, ss.passage_clearance_m, ss.start_radius_m);
+  const SeedCandidates cands(field, reach, ss.seed_clearance_m);
+  bool need = !hide_ || in.target_unreachable || !cands.Contains(*hide_);
+  if (!need && map_changed) {
+    const double score = field.Score(*hide_, ss.rays, ss.max_range_m);
+    need = std::abs(score - hide_score_) > settings_.score_change * std::max(hide_score_, 1e-9);
+    hide_score_ = score;
+  }
+  if (!need) return;
+  const std::optional<VisibilityChoice> choice =
+      MinVisibility(field, cands, ss, rng_, here, settings_.evade_radius_m);
+  if (!choice) return;  // nowhere to hide: keep heading for the goal
+  hide_ = choice->point;
+  hide_score_ = choice->score;
+}
+
+BehaviourOutput EvaderBehaviour::Output() const {
+  BehaviourOutput out;
+  out.mode = static_cast<int>(mode_);
+  out.mode_name = kModeNames[static_cast<std::size_t>(out.mode)];
+  const EvaderMode acting = mode_ == EvaderMode::kRandomWalk ? mode_before_walk_ : mode_;
+  out.goal = acting == EvaderMode::kEvade && hide_ ? *hide_ : goal_;
+  out.flee = mode_ == EvaderMode::kFlee;
+  out.random_walk = mode_ == EvaderMode::kRandomWalk;
+  return out;
+}
+
+}  // namespace pe::behaviour

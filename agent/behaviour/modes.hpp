@@ -1,0 +1,84 @@
+#pragma once
+// What the pursuer's and the evader's behaviour state machines see and decide each step, the
+// accounting of time per mode (the paper's Fig. 6), and the cached visibility field both use.
+
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "agent/behaviour/prediction.hpp"
+#include "agent/behaviour/visibility.hpp"
+#include "common/geometry.hpp"
+#include "common/grid.hpp"
+
+namespace pe::behaviour {
+
+// One behaviour step's input. The behaviour keeps its own sighting track: pass the other robot's
+// position in other_seen on every frame in which it is in sight.
+struct BehaviourInput {
+  double now_s = 0.0;               // sensor time [s]; non-decreasing
+  Pose2 pose;                       // own pose
+  const OccupancyGrid& belief;      // own belief map (unknown counts as free and transparent)
+  std::optional<Vec2> other_seen;   // the other robot's position, when in sight this frame
+  bool stuck = false;               // the firmware's stuck detector
+  bool target_reached = false;      // the current goal is reached (besides the arrival radius)
+  bool target_unreachable = false;  // the planner cannot reach the current goal
+};
+
+// One behaviour step's decision.
+struct BehaviourOutput {
+  int mode = 0;                          // index into the behaviour's ModeNames()
+  std::string_view mode_name;            // the same, as a name ("explore", "flee", ...)
+  std::optional<Vec2> goal;              // the planner's goal; absent: keep still / no goal yet
+  bool flee = false;                     // the planner should reward an immediate turn
+  bool random_walk = false;              // reactive wandering overrides the path
+  std::optional<Prediction> prediction;  // the pursuer's prediction (point, pattern), telemetry
+};
+
+// Seconds of sensor time per mode: the time between two updates goes to the mode that was active
+// during it.
+class ModeClock {
+ public:
+  explicit ModeClock(std::size_t modes) : seconds_(modes, 0.0) {}
+  void Update(double now_s, int mode);
+  int current() const { return current_; }
+  const std::vector<double>& seconds() const { return seconds_; }
+
+ private:
+  std::vector<double> seconds_;
+  int current_ = 0;
+  bool started_ = false;
+  double last_s_ = 0.0;
+};
+
+// The visibility field of the latest belief, rebuilt only when the occupied cells changed.
+class FieldCache {
+ public:
+  // Returns true when the field was (re)built.
+  bool Update(const OccupancyGrid& belief);
+  const VisibilityField& field() const { return field_; }
+
+ private:
+  VisibilityField field_;
+  bool built_ = false;
+};
+
+// A rate limit on the passed-in clock: Ready() at most once per period.
+class RateLimit {
+ public:
+  explicit RateLimit(double hz) : period_s_(1.0 / hz) {}
+  bool Ready(double now_s) const { return !fired_ || now_s - last_s_ >= period_s_ - 1e-9; }
+  void Fire(double now_s) {
+    fired_ = true;
+    last_s_ = now_s;
+  }
+
+ private:
+  double period_s_;
+  bool fired_ = false;
+  double last_s_ = 0.0;
+};
+
+}  // namespace pe::behaviour
