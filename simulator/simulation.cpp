@@ -67,9 +67,11 @@ void Simulation::FillFrame(int robot, pe::sensor_frame_t& f) {
         hit_robot_slot_[j] = static_cast<int>(f.robot_ids.size());
         f.robot_ids.push_back(scenario_.robots[j].id);
       }
-      f.ray_class[i] = scenario_.robots[j].role == Role::kPursuer
-                           ? pe::sensor_frame_t::CLASS_PURSUER
-                           : pe::sensor_frame_t::CLASS_EVADER;
+      // Copied through a local: the generated constants have no out-of-line definition.
+      const std::int8_t cls = scenario_.robots[j].role == Role::kPursuer
+                                  ? std::int8_t{pe::sensor_frame_t::CLASS_PURSUER}
+                                  : std::int8_t{pe::sensor_frame_t::CLASS_EVADER};
+      f.ray_class[i] = cls;
       f.ray_robot[i] = static_cast<std::int16_t>(hit_robot_slot_[j]);
     } else {
       f.ray_class[i] = pe::sensor_frame_t::CLASS_NONE;

@@ -1,0 +1,216 @@
+// Scenario loading (good and bad files), and every map and scenario shipped in maps/.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "common/input_error.hpp"
+#include "common/map_io.hpp"
+#include "common/scenario.hpp"
+#include "tests/support/process.hpp"
+#include "tools/pe_mapgen/mapgen.hpp"
+
+namespace pe {
+namespace {
+
+const std::string kGood = R"(map: MAP
+seed: 5
+tick_hz: 25
+physics_substeps: 2
+time_limit_s: 60
+goal: {x_m: 1.0, y_m: 14.0, radius_m: 0.25}
+sensors:
+  range_angles_deg: [0, 30, -30]
+  range_max_m: [0.3, 0.4, 0.4]
+  vision_fov_deg: 180
+  vision_rays: 90
+  vision_range_m: 5.0
+robots:
+  - id: P1
+    role: pursuer
+    start: {x_m: 1.0, y_m: 1.0, theta_deg: 90}
+    max_wheel_speed_mps: 0.9144
+  - id: E1
+    role: evader
+    start: {x_m: 14.24, y_m: 1.0}
+)";
+
+std::string WriteScenario(const std::string& text) {
+  const std::string dir = test::TempDir();
+  std::string t = text;
+  const auto at = t.find("MAP");
+  if (at != std::string::npos) t.replace(at, 3, test::SourcePath("maps/arena.yaml"));
+  const std::string path = dir + "/s.yaml";
+  std::ofstream(path) << t;
+  return path;
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+// The error message of loading (and checking against its map) a scenario text.
+std::string ErrorOf(const std::string& text) {
+  try {
+    const Scenario s = LoadScenario(WriteScenario(text));
+    CheckScenarioOnMap(s, LoadMap(s.map_path).grid);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+TEST(Scenario, LoadsEveryField) {
+  const std::string path = WriteScenario(kGood);
+  const Scenario s = LoadScenario(path);
+  EXPECT_EQ(s.seed, 5u);
+  EXPECT_DOUBLE_EQ(s.tick_hz, 25.0);
+  EXPECT_EQ(s.physics_substeps, 2);
+  EXPECT_DOUBLE_EQ(s.time_limit_s, 60.0);
+  EXPECT_DOUBLE_EQ(s.goal.position.y(), 14.0);
+  EXPECT_DOUBLE_EQ(s.goal.radius_m, 0.25);
+  EXPECT_NEAR(s.sensors.range_angles_rad[1], DegToRad(30), 1e-12);
+  EXPECT_DOUBLE_EQ(s.sensors.range_max_m[2], 0.4);
+  EXPECT_NEAR(s.sensors.vision_fov_rad, kPi, 1e-12);
+  EXPECT_EQ(s.sensors.vision_rays, 90);
+  ASSERT_EQ(s.robots.size(), 2u);
+  EXPECT_EQ(s.robots[0].id, "P1");
+  EXPECT_EQ(s.robots[0].role, Role::kPursuer);
+  EXPECT_NEAR(s.robots[0].start.theta, kPi / 2, 1e-12);
+  EXPECT_DOUBLE_EQ(s.robots[0].max_wheel_speed_mps, 0.9144);
+  EXPECT_EQ(s.robots[1].role, Role::kEvader);
+  EXPECT_DOUBLE_EQ(s.robots[1].shape.length_m, 0.4572);  // defaults
+  EXPECT_DOUBLE_EQ(s.robots[1].max_wheel_speed_mps, 0.762);
+  EXPECT_EQ(s.map_path, test::SourcePath("maps/arena.yaml"));
+  EXPECT_NE(s.text.find("vision_rays: 90"), std::string::npos);
+  EXPECT_EQ(s.pursuer_index(), 0);
+  EXPECT_EQ(s.first_evader_index(), 1);
+  EXPECT_EQ(ErrorOf(kGood), "(no error)");
+}
+
+TEST(Scenario, MissingOrWrongTypedFieldsAreNamed) {
+  EXPECT_NE(ErrorOf(Replace(kGood, "goal: {x_m: 1.0, y_m: 14.0, radius_m: 0.25}\n", ""))
+                .find("s.yaml: goal: missing required field"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "tick_hz: 25", "tick_hz: fast"))
+                .find("s.yaml: tick_hz: expected a number"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "tick_hz: 25", "tick_hz: 5000"))
+                .find("s.yaml: tick_hz: value 5000 is outside [1, 1000]"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "start: {x_m: 14.24, y_m: 1.0}", "start: {y_m: 1.0}"))
+                .find("s.yaml: robots[1].start.x_m: missing required field"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "  range_max_m: [0.3, 0.4, 0.4]", "  range_max_m: [0.3]"))
+                .find("s.yaml: sensors.range_max_m"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "map: MAP\n", "")).find("s.yaml: map: missing"),
+            std::string::npos);
+}
+
+TEST(Scenario, UnknownRoleDuplicateIdsAndPursuerCount) {
+  EXPECT_NE(ErrorOf(Replace(kGood, "role: evader", "role: referee"))
+                .find("s.yaml: robots[1].role: unknown role 'referee'"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "id: E1", "id: P1")).find("robots[1].id: duplicate"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "id: E1", "id: e1")).find("robots[1].id"), std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "role: evader", "role: pursuer"))
+                .find("s.yaml: robots: expected exactly one pursuer, found 2"),
+            std::string::npos);
+}
+
+TEST(Scenario, StartInsideAnObstacleIsNamed) {
+  // Find an obstacle cell of the arena and start the evader on it.
+  const MapData map = LoadMap(test::SourcePath("maps/arena.yaml"));
+  Vec2 at = Vec2::Zero();
+  for (int y = 100; y < map.grid.height() - 100 && at.x() == 0.0; ++y) {
+    for (int x = 100; x < map.grid.width() - 100; ++x) {
+      if (map.grid.At(x, y) == Cell::kOccupied) {
+        at = map.grid.CellCenter(x, y);
+        break;
+      }
+    }
+  }
+  ASSERT_GT(at.x(), 0.0);
+  const std::string e = ErrorOf(
+      Replace(kGood, "start: {x_m: 14.24, y_m: 1.0}",
+              "start: {x_m: " + std::to_string(at.x()) + ", y_m: " + std::to_string(at.y()) + "}"));
+  EXPECT_NE(e.find("s.yaml: robots[1].start: the robot's footprint overlaps an obstacle at ("),
+            std::string::npos)
+      << e;
+  EXPECT_NE(ErrorOf(Replace(kGood, "start: {x_m: 14.24, y_m: 1.0}", "start: {x_m: 20, y_m: 1}"))
+                .find("robots[1].start: (20, 1) is outside the map"),
+            std::string::npos);
+  EXPECT_NE(
+      ErrorOf(Replace(kGood, "x_m: 1.0, y_m: 14.0", "x_m: -1.0, y_m: 14.0")).find("s.yaml: goal:"),
+      std::string::npos);
+  EXPECT_NE(ErrorOf(Replace(kGood, "start: {x_m: 14.24, y_m: 1.0}", "start: {x_m: 1.1, y_m: 1.1}"))
+                .find("robots[1].start: the robot's footprint overlaps robot P1's"),
+            std::string::npos);
+}
+
+TEST(ShippedFiles, EveryMapAndScenarioLoads) {
+  int maps = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::SourcePath("maps"))) {
+    if (e.path().extension() != ".yaml") continue;
+    const MapData m = LoadMap(e.path().string());
+    EXPECT_EQ(m.grid.width(), 600) << e.path();
+    EXPECT_EQ(m.grid.height(), 600) << e.path();
+    EXPECT_DOUBLE_EQ(m.grid.resolution_m(), kMetresPerInch) << e.path();
+    ++maps;
+  }
+  EXPECT_GE(maps, 2);
+  int scenarios = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::SourcePath("maps/scenarios"))) {
+    if (e.path().extension() != ".yaml") continue;
+    const Scenario s = LoadScenario(e.path().string());
+    const MapData m = LoadMap(s.map_path);
+    EXPECT_NO_THROW(CheckScenarioOnMap(s, m.grid)) << e.path();
+    ++scenarios;
+  }
+  EXPECT_GE(scenarios, 4);
+}
+
+TEST(ShippedFiles, ArenaHasHiddenStartsAndAReachableGoal) {
+  const MapData m = LoadMap(test::SourcePath("maps/arena.yaml"));
+  const Scenario s = LoadScenario(test::SourcePath("maps/scenarios/arena_0pct.yaml"));
+  mapgen::Layout layout;
+  layout.pursuer_start = s.robots[static_cast<std::size_t>(s.pursuer_index())].start;
+  layout.evader_start = s.robots[static_cast<std::size_t>(s.first_evader_index())].start;
+  layout.goal = s.goal.position;
+  EXPECT_TRUE(mapgen::StartsHidden(m.picture_bgr, layout));
+  EXPECT_TRUE(mapgen::GoalReachable(m.picture_bgr, layout));
+  // The speeds of the paper's three scenarios.
+  for (const auto& [file, inches] : {std::pair{"arena_0pct.yaml", 30.0},
+                                     {"arena_10pct.yaml", 33.0},
+                                     {"arena_20pct.yaml", 36.0}}) {
+    const Scenario sc = LoadScenario(test::SourcePath(std::string("maps/scenarios/") + file));
+    EXPECT_NEAR(sc.robots[static_cast<std::size_t>(sc.pursuer_index())].max_wheel_speed_mps,
+                inches * kMetresPerInch, 1e-9)
+        << file;
+    EXPECT_NEAR(sc.robots[static_cast<std::size_t>(sc.first_evader_index())].max_wheel_speed_mps,
+                30.0 * kMetresPerInch, 1e-9)
+        << file;
+  }
+}
+
+TEST(MapGen, SameSeedSamePictureAndTheChecksHold) {
+  const mapgen::Layout layout;
+  const mapgen::Generated a = mapgen::Generate(mapgen::Kind::kArena, 11, layout);
+  const mapgen::Generated b = mapgen::Generate(mapgen::Kind::kArena, 11, layout);
+  EXPECT_EQ(cv::norm(a.picture_bgr, b.picture_bgr, cv::NORM_L1), 0.0);
+  EXPECT_TRUE(mapgen::StartsHidden(a.picture_bgr, layout));
+  EXPECT_TRUE(mapgen::GoalReachable(a.picture_bgr, layout));
+  // A wall across the whole map makes the goal unreachable.
+  cv::Mat blocked = a.picture_bgr.clone();
+  blocked.row(300).setTo(cv::Scalar(0, 0, 0));
+  EXPECT_FALSE(mapgen::GoalReachable(blocked, layout));
+}
+
+}  // namespace
+}  // namespace pe
