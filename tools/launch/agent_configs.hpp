@@ -1,0 +1,36 @@
+#pragma once
+// Writes one agent configuration per robot of a scenario: what that robot knows before it starts
+// (its footprint, wheels, sensors, the world's bounds but not its content, the evader's goal, its
+// seed). pe_run writes these for every episode; `pe_run SCENARIO --write-configs DIR` writes them
+// for starting the agents by hand.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pe::launch {
+
+struct AgentConfigFile {
+  std::string id;
+  std::string role;
+  std::string path;
+};
+
+struct WrittenConfigs {
+  std::int64_t seed = 0;  // the episode seed used
+  std::vector<AgentConfigFile> agents;
+};
+
+// Each agent's seed is derived from the episode seed and its id, so that agents never share a
+// random stream and an episode is reproducible from its seed alone.
+std::uint64_t AgentSeed(std::int64_t episode_seed, const std::string& robot_id);
+
+// `overrides` maps "section.key" (e.g. "planner.cycles_per_tick") to a YAML value applied to every
+// agent's configuration. Throws InputError for a bad scenario or override.
+WrittenConfigs WriteAgentConfigs(const std::string& scenario_path, std::optional<std::int64_t> seed,
+                                 const std::map<std::string, std::string>& overrides,
+                                 const std::string& dir);
+
+}  // namespace pe::launch

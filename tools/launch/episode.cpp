@@ -1,0 +1,154 @@
+#include "tools/launch/episode.hpp"
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <random>
+#include <thread>
+
+#include "tools/launch/agent_configs.hpp"
+#include "tools/launch/child_process.hpp"
+
+namespace pe::launch {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string Sibling(const std::string& name) {
+  const fs::path p = fs::path(ExecutableDir()) / name;
+  return fs::exists(p) ? p.string() : name;  // else from PATH
+}
+
+std::string MakeTempDir() {
+  std::string tmpl = (fs::temp_directory_path() / "pe_run_XXXXXX").string();
+  if (mkdtemp(tmpl.data()) == nullptr) throw std::runtime_error("cannot create a temporary folder");
+  return tmpl;
+}
+
+std::string Tail(const std::string& text, std::size_t max_chars = 600) {
+  return text.size() <= max_chars ? text : "..." + text.substr(text.size() - max_chars);
+}
+
+}  // namespace
+
+std::string FreshLcmUrl() {
+  std::random_device rd;
+  std::uniform_int_distribution<int> port(20000, 59999);
+  return "udpm://239.255.76.67:" + std::to_string(port(rd)) + "?ttl=0";
+}
+
+nlohmann::json EpisodeResult::Summary() const {
+  nlohmann::json j;
+  j["outcome"] = finished ? outcome : "failed";
+  if (!finished) j["failure"] = failure;
+  const auto get = [&](const char* key) { return sim.contains(key) ? sim[key] : nlohmann::json(); };
+  j["sim_time_s"] = get("sim_time_s");
+  j["wall_time_s"] = wall_time_s;
+  j["evader_goal_distance_in"] = get("evader_goal_distance_in");
+  j["pursuer_evader_distance_in"] = get("pursuer_evader_distance_in");
+  j["seed"] = seed;
+  if (sim.contains("reason")) j["reason"] = sim["reason"];
+  if (sim.contains("ticks")) j["ticks"] = sim["ticks"];
+  if (sim.contains("frames_resent")) j["frames_resent"] = sim["frames_resent"];
+  return j;
+}
+
+EpisodeResult RunEpisode(const EpisodeRequest& request) {
+  EpisodeResult result;
+  const auto t0 = Clock::now();
+  result.work_dir = request.work_dir.empty() ? MakeTempDir() : request.work_dir;
+  fs::create_directories(result.work_dir);
+  result.lcm_url = request.lcm_url.empty() ? FreshLcmUrl() : request.lcm_url;
+
+  const WrittenConfigs configs = WriteAgentConfigs(request.scenario_path, request.seed,
+                                                   request.agent_overrides, result.work_dir);
+  result.seed = configs.seed;
+  const std::string& dir = result.work_dir;
+
+  std::unique_ptr<ChildProcess> logger;
+  if (!request.log_path.empty()) {
+    logger = std::make_unique<ChildProcess>(
+        std::vector<std::string>{"lcm-logger", "--quiet", "--force", "--lcm-url=" + result.lcm_url,
+                                 request.log_path},
+        dir + "/logger.out", dir + "/logger.err");
+    // lcm-logger gives no ready signal; the simulator's start-up handshake repeats tick 0, and
+    // PROVENANCE is sent again at the end, so a short head start is enough.
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  }
+
+  std::vector<std::string> sim_argv = {
+      Sibling("pe_sim"), request.scenario_path,        "--mode",    request.mode,
+      "--seed",          std::to_string(configs.seed), "--lcm-url", result.lcm_url,
+      "--quiet"};
+  if (request.mode == "realtime") {
+    sim_argv.insert(sim_argv.end(), {"--speed", std::to_string(request.speed)});
+  }
+  sim_argv.insert(sim_argv.end(), request.sim_args.begin(), request.sim_args.end());
+  auto sim = std::make_unique<ChildProcess>(sim_argv, dir + "/sim.out", dir + "/sim.err");
+
+  std::vector<std::unique_ptr<ChildProcess>> agents;
+  for (const AgentConfigFile& agent : configs.agents) {
+    std::vector<std::string> argv = {
+        Sibling("pe_agent"), "--role",   agent.role,  "--id",         agent.id,
+        "--config",          agent.path, "--lcm-url", result.lcm_url, "--quiet"};
+    if (const auto it = request.policy_by_role.find(agent.role);
+        it != request.policy_by_role.end()) {
+      argv.insert(argv.end(), {"--policy", it->second});
+    }
+    agents.push_back(std::make_unique<ChildProcess>(argv, dir + "/agent_" + agent.id + ".out",
+                                                    dir + "/agent_" + agent.id + ".err"));
+  }
+
+  std::optional<int> sim_code;
+  const auto deadline = t0 + std::chrono::duration_cast<Clock::duration>(
+                                 std::chrono::duration<double>(request.wall_timeout_s));
+  while (!sim_code) {
+    sim_code = sim->Wait(std::chrono::milliseconds(20));
+    if (sim_code) break;
+    if (request.stop && request.stop->load()) {
+      sim->Signal(SIGTERM);  // the simulator ends the episode as aborted and says so
+      sim_code = sim->Wait(std::chrono::seconds(3));
+      if (!sim_code) sim_code = sim->Stop(std::chrono::milliseconds(500));
+      break;
+    }
+    if (Clock::now() > deadline) {
+      result.failure = "the episode did not end within the wall-time limit of " +
+                       std::to_string(request.wall_timeout_s) + " s";
+      sim_code = sim->Stop(std::chrono::milliseconds(2000));
+      break;
+    }
+  }
+
+  for (auto& a : agents) a->Stop(std::chrono::milliseconds(2000));
+  if (logger) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));  // the last EPISODE messages
+    logger->Stop(std::chrono::milliseconds(3000), SIGINT);
+  }
+
+  result.wall_time_s = std::chrono::duration<double>(Clock::now() - t0).count();
+  const std::string line = LastLine(ReadTextFile(dir + "/sim.out"));
+  try {
+    if (!line.empty()) result.sim = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception&) {
+    result.sim = nlohmann::json();
+  }
+  if (result.sim.is_object() && result.sim.contains("outcome")) {
+    result.finished = result.failure.empty();
+    result.outcome = result.sim["outcome"].get<std::string>();
+  } else if (result.failure.empty()) {
+    result.failure = "pe_sim exited with code " + std::to_string(sim_code.value_or(-1)) +
+                     " without a result: " + Tail(ReadTextFile(dir + "/sim.err"));
+  }
+  // A failed episode keeps its folder (process output) for the user to read.
+  if (result.finished && !request.keep_work_dir && request.work_dir.empty()) {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  return result;
+}
+
+}  // namespace pe::launch

@@ -1,0 +1,52 @@
+#pragma once
+// Runs one episode as real processes: pe_sim and one pe_agent per robot (and lcm-logger with a
+// log file), all on an LCM URL of their own, and returns the simulator's result line.
+
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace pe::launch {
+
+struct EpisodeRequest {
+  std::string scenario_path;
+  std::optional<std::int64_t> seed;  // the scenario's seed when absent
+  std::string mode = "lockstep";     // lockstep | realtime
+  double speed = 1.0;                // real-time speed factor
+  std::string lcm_url;               // "" = a fresh URL (own port, ttl=0)
+  std::string log_path;              // "" = no lcm-logger
+  std::string work_dir;              // configs and process output; "" = a temporary folder
+  bool keep_work_dir = false;
+  std::map<std::string, std::string> policy_by_role;  // role -> scripted policy (tests, baselines)
+  std::map<std::string, std::string>
+      agent_overrides;                      // "section.key" -> YAML value for agent configs
+  std::vector<std::string> sim_args;        // extra pe_sim flags
+  double wall_timeout_s = 900.0;            // the whole episode, including start-up
+  const std::atomic<bool>* stop = nullptr;  // set from a signal handler: end everything now
+};
+
+struct EpisodeResult {
+  bool finished = false;  // the simulator reported an outcome (aborted included)
+  std::string failure;    // why there is no outcome (when !finished)
+  nlohmann::json sim;     // the simulator's JSON result line
+  std::string outcome;    // pursuer_won | evader_won | timeout | aborted
+  std::int64_t seed = 0;
+  double wall_time_s = 0.0;
+  std::string lcm_url;
+  std::string work_dir;
+
+  // The launcher's one-line JSON summary (pe_run prints it).
+  nlohmann::json Summary() const;
+};
+
+// A fresh LCM URL: a random port in [20000, 60000), ttl=0.
+std::string FreshLcmUrl();
+
+EpisodeResult RunEpisode(const EpisodeRequest& request);
+
+}  // namespace pe::launch
