@@ -11,9 +11,9 @@
 //     base_m: 0.3048                 base width = wheel base [m], (0, 5]
 //     max_wheel_speed_mps: 0.762     [m/s], (0, 20]
 //   sensors:
-//     range_centre: {angle_deg: 0, max_m: 0.4572}     mounting angle [deg] in [-180, 180],
-//     range_left:   {angle_deg: 45, max_m: 0.3048}    max range [m] in (0, 10]
-//     range_right:  {angle_deg: -45, max_m: 0.3048}
+//     range_centre: {angle_deg: 0, max_m: 0.3048}     mounting angle [deg] in [-180, 180],
+//     range_left:   {angle_deg: 45, max_m: 0.4572}    max range [m] in (0, 10]; defaults as
+//     range_right:  {angle_deg: -45, max_m: 0.4572}   common/scenario.hpp's
 //     vision_fov_deg: 360            (0, 360]
 //     vision_rays: 180               [1, 4096]
 //     vision_range_m: 6.096          (0, 100]
@@ -118,9 +118,9 @@ struct AgentConfig {
   TriangleShape footprint;  // 18 x 12 in by default
   double max_wheel_speed_mps = 30.0 * kMetresPerInch;
   // Range sensors, indexed kRangeCentre, kRangeLeft, kRangeRight.
-  std::array<RangeSensorConfig, 3> range_sensors{{{0.0, 18.0 * kMetresPerInch},
-                                                  {45.0, 12.0 * kMetresPerInch},
-                                                  {-45.0, 12.0 * kMetresPerInch}}};
+  std::array<RangeSensorConfig, 3> range_sensors{{{0.0, 12.0 * kMetresPerInch},
+                                                  {45.0, 18.0 * kMetresPerInch},
+                                                  {-45.0, 18.0 * kMetresPerInch}}};
   VisionConfig vision;
   WorldConfig world;
   std::optional<GoalConfig> goal;  // the evader's goal; absent for the pursuer

@@ -8,6 +8,7 @@ namespace pe::agent {
 WheelSpeeds ClampKeepTurn(WheelSpeeds w) {
   if (!std::isfinite(w.left)) w.left = 0.0;
   if (!std::isfinite(w.right)) w.right = 0.0;
+  if (std::abs(w.left) <= 1.0 && std::abs(w.right) <= 1.0) return w;  // exact when in range
   const double diff = std::clamp(w.right - w.left, -2.0, 2.0);
   const double room = 1.0 - std::abs(diff) / 2.0;
   const double mean = std::clamp((w.left + w.right) / 2.0, -room, room);

@@ -27,13 +27,17 @@ void Scheduler::Add(std::unique_ptr<Task> task, double period_s) {
 }
 
 void Scheduler::Tick(std::int64_t utime_us, AgentState& state) {
+  if (utime_us > last_utime_us_) frame_interval_us_ = utime_us - last_utime_us_;
+  last_utime_us_ = utime_us;
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     Entry& e = tasks_[i];
     if (!e.started) {
       e.started = true;
       e.next_due_us = utime_us;
     }
-    if (utime_us < e.next_due_us - e.period_us / 4) continue;
+    std::int64_t tolerance_us = e.period_us / 4;
+    if (frame_interval_us_ > 0) tolerance_us = std::min(tolerance_us, (frame_interval_us_ - 1) / 2);
+    if (utime_us < e.next_due_us - tolerance_us) continue;
     e.next_due_us += e.period_us;
     // After a gap longer than a period, keep the phase of this run rather than catching up.
     if (e.next_due_us <= utime_us) e.next_due_us = utime_us + e.period_us;

@@ -34,8 +34,10 @@ class Scheduler {
   void Add(std::unique_ptr<Task> task, double period_s);
 
   // Runs every due task at sensor time utime_us. A task is due when the sensor time has reached
-  // its next due time, less a quarter period of tolerance for frame jitter; due times advance by
-  // whole periods (no drift), and skip ahead when the clock jumped past more than one period.
+  // its next due time, less a tolerance for frame jitter (a quarter of the task's period, but
+  // under half the last frame interval so that a slower task never runs a frame early); due times
+  // advance by whole periods (no drift), and skip ahead when the clock jumped past more than one
+  // period.
   void Tick(std::int64_t utime_us, AgentState& state);
 
   const std::vector<TaskStatus>& status() const { return status_; }
@@ -51,6 +53,8 @@ class Scheduler {
   MonotonicClockUs clock_;
   std::vector<Entry> tasks_;
   std::vector<TaskStatus> status_;
+  std::int64_t last_utime_us_ = 0;
+  std::int64_t frame_interval_us_ = 0;  // 0 until two frames were seen
 };
 
 }  // namespace pe::agent

@@ -6,6 +6,7 @@
 #include <pe/motor_command_t.hpp>
 #include <pe/sensor_frame_t.hpp>
 
+#include <cerrno>
 #include <cmath>
 #include <iostream>
 
@@ -195,6 +196,8 @@ int LcmDriver::Run(const std::function<bool()>& should_stop) {
   int code = 0;
   while (!should_stop()) {
     if (lcm_->handleTimeout(kPollMs) < 0) {
+      // A signal interrupts the wait: not a failure.
+      if (errno == EINTR || should_stop()) continue;
       std::cerr << "pe_agent " << fw_.config().robot_id << ": LCM failed while receiving\n";
       code = 1;
       break;

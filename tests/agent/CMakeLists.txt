@@ -1,0 +1,21 @@
+# Agent firmware tests: unit tests on the core (no LCM) and tests of the real pe_agent over LCM.
+add_library(pe_agent_test_world STATIC test_world.cpp)
+target_link_libraries(pe_agent_test_world PUBLIC pe_agent_core)
+
+pe_add_gtest(test_agent
+  scheduler_test.cpp obstacle_avoidance_test.cpp sensing_mapping_test.cpp motor_control_test.cpp
+  config_test.cpp firmware_test.cpp layering_test.cpp
+  LIBS pe_agent_test_world pe_test_support)
+
+pe_add_gtest(test_agent_process agent_process_test.cpp
+  LIBS pe_agent_test_world pe_test_support pe_lcmtypes
+  LABELS lcm TIMEOUT 60)
+add_dependencies(test_agent_process pe_agent)
+
+if(PE_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_agent_step bench_agent_step.cpp)
+    target_link_libraries(bench_agent_step PRIVATE pe_agent_test_world benchmark::benchmark)
+  endif()
+endif()

@@ -1,0 +1,88 @@
+#include "agent/config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "common/input_error.hpp"
+#include "tests/support/process.hpp"
+
+namespace pe::agent {
+namespace {
+
+std::string ErrorOf(const std::string& yaml) {
+  try {
+    ParseAgentConfig(yaml, "a.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(AgentConfig, MinimalFileGetsTheDefaults) {
+  const AgentConfig c = ParseAgentConfig("robot: {id: p1, role: pursuer}\n", "a.yaml");
+  EXPECT_EQ(c.robot_id, "p1");
+  EXPECT_EQ(c.role, Role::kPursuer);
+  EXPECT_DOUBLE_EQ(c.footprint.length_m, 18 * kMetresPerInch);
+  EXPECT_DOUBLE_EQ(c.max_wheel_speed_mps, 0.762);
+  EXPECT_EQ(c.vision.rays, 180);
+  EXPECT_DOUBLE_EQ(c.timing.tick_hz, 20.0);
+  EXPECT_EQ(c.planner.population, 16);
+  EXPECT_EQ(c.planner.cycles_per_tick, 25);
+  EXPECT_DOUBLE_EQ(c.watchdog.frame_timeout_s, 0.5);
+  EXPECT_FALSE(c.goal.has_value());
+}
+
+TEST(AgentConfig, SaveThenLoadGivesTheSameConfig) {
+  AgentConfig c;
+  c.robot_id = "evader";
+  c.role = Role::kEvader;
+  c.footprint = {0.5, 0.31};
+  c.max_wheel_speed_mps = 0.8382;
+  c.range_sensors[2] = {-40.0, 0.1 / 3.0};
+  c.vision = {270.0, 91, 5.5};
+  c.world = {10.0, 12.5, 0.05, -1.0, 2.0};
+  c.goal = GoalConfig{1.0 / 3.0, 11.0, 0.25};
+  c.timing.behaviour_hz = 7.0;
+  c.seed = 18446744073709551615ULL;
+  c.planner = {32, 50, 2.5};
+  c.control.lookahead_m = 0.7;
+  c.watchdog = {0.25, 3.0, 9.0};
+  const std::string file = test::TempDir() + "/agent.yaml";
+  SaveAgentConfig(c, file);
+  const AgentConfig d = LoadAgentConfig(file);
+  EXPECT_EQ(AgentConfigToYaml(d), AgentConfigToYaml(c));
+  EXPECT_EQ(d.seed, c.seed);
+  EXPECT_EQ(d.goal->x_m, 1.0 / 3.0);  // exact, not rounded
+  EXPECT_EQ(d.range_sensors[2].max_m, 0.1 / 3.0);
+  EXPECT_EQ(d.vision.rays, 91);
+  EXPECT_EQ(d.world.origin_x_m, -1.0);
+}
+
+TEST(AgentConfig, BadFieldsAreNamed) {
+  EXPECT_EQ(ErrorOf("robot: {role: pursuer}"), "a.yaml: robot.id: missing required field");
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: cat}"),
+            "a.yaml: robot.role: expected 'pursuer' or 'evader', got 'cat'");
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer, max_wheel_speed_mps: -1}"),
+            "a.yaml: robot.max_wheel_speed_mps: value -1 is outside [1e-09, 20]");
+  EXPECT_EQ(ErrorOf("robot: {id: e, role: evader}"),
+            "a.yaml: goal: missing required field (the evader must know its goal)");
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\ngoal: {x_m: 1, y_m: 1}"),
+            "a.yaml: goal: the pursuer does not know the evader's goal; remove this block");
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nsensors: {vision_rays: many}"),
+            "a.yaml: sensors.vision_rays: expected an integer, got 'many'");
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nseed: -3"),
+            "a.yaml: seed: expected an unsigned 64-bit integer, got '-3'");
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\ntiming: {tick_hz: 0}"),
+            "a.yaml: timing.tick_hz: value 0 is outside [1e-09, 1000]");
+  EXPECT_EQ(ErrorOf("[1, 2]"), "a.yaml: expected a YAML mapping at the top level");
+  try {
+    LoadAgentConfig("/nonexistent/agent.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "/nonexistent/agent.yaml: file not found");
+  }
+}
+
+}  // namespace
+}  // namespace pe::agent

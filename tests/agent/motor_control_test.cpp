@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include "agent/reactive/pure_pursuit.hpp"
+#include "agent/state.hpp"
+#include "agent/tasks/motor_control_task.hpp"
+#include "agent/tasks/stuck_detector.hpp"
+#include "test_world.hpp"
+
+namespace pe::agent {
+namespace {
+
+constexpr double kIn = kMetresPerInch;
+const DriveGeometry kGeom{12 * kIn, 30 * kIn};
+
+TEST(PurePursuit, TurnsTowardsThePath) {
+  const Pose2 pose{0, 0, 0};
+  // Path ahead and to the left: a left (counter-clockwise) turn while driving forward.
+  const Twist left = PurePursuit(pose, {{1.0, 0.3}, {2.0, 0.6}}, 0.6, kGeom);
+  EXPECT_GT(left.v_mps, 0.0);
+  EXPECT_GT(left.omega_rps, 0.0);
+  const Twist right = PurePursuit(pose, {{1.0, -0.3}, {2.0, -0.6}}, 0.6, kGeom);
+  EXPECT_LT(right.omega_rps, 0.0);
+  // Straight ahead: no turn.
+  EXPECT_NEAR(PurePursuit(pose, {{1.0, 0.0}, {3.0, 0.0}}, 0.6, kGeom).omega_rps, 0.0, 1e-12);
+  // Behind: turn in place.
+  const Twist back = PurePursuit(pose, {{-1.0, 0.1}}, 0.6, kGeom);
+  EXPECT_EQ(back.v_mps, 0.0);
+  EXPECT_GT(back.omega_rps, 0.0);
+}
+
+TEST(PurePursuit, CarrotIsOneLookaheadAlongThePath) {
+  const std::vector<Vec2> path{{0, 0}, {1, 0}, {1, 1}};
+  const Vec2 c = CarrotPoint({0.8, 0.05}, path, 0.5);
+  EXPECT_NEAR(c.x(), 1.0, 1e-12);
+  EXPECT_NEAR(c.y(), 0.3, 1e-12);
+  EXPECT_EQ(CarrotPoint({0.8, 0.05}, path, 10.0), Vec2(1, 1));  // beyond the end: the last knot
+}
+
+AgentState StateAt(const AgentConfig& c, const Pose2& pose, std::int64_t tick) {
+  AgentState s;
+  s.frame = fake::MakeFrame(c, fake::EmptyWorld(c), pose, tick);
+  s.now_s = s.frame.now_s();
+  s.pose = pose;
+  return s;
+}
+
+TEST(MotorControl, FollowsThePlannersPathRatherThanTheGoal) {
+  const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
+  MotorControlTask task(c, 0.05);
+  AgentState s = StateAt(c, {3.0, 3.0, 0.0}, 0);
+  s.behaviour.goal = Vec2(3.0, 1.0);               // to the right
+  s.path = PlannedPath{{{4.0, 3.5}, {5.0, 4.0}}};  // to the left
+  task.Run(s);
+  EXPECT_GT(s.wheels.right, s.wheels.left);
+  s.path.reset();
+  task.Run(s);
+  EXPECT_LT(s.wheels.right, s.wheels.left);  // no path: steer to the goal
+}
+
+TEST(MotorControl, OutputsAreNormalisedForAnyGoal) {
+  const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
+  MotorControlTask task(c, 0.05);
+  for (int i = 0; i < 64; ++i) {
+    AgentState s = StateAt(c, {7.0, 7.0, 0.1 * i}, i);
+    s.behaviour.goal = Vec2(7.0 + std::cos(i), 7.0 + std::sin(2.0 * i));
+    task.Run(s);
+    EXPECT_LE(std::abs(s.wheels.left), 1.0);
+    EXPECT_LE(std::abs(s.wheels.right), 1.0);
+  }
+  AgentState none = StateAt(c, {7.0, 7.0, 0.0}, 0);
+  task.Run(none);  // no goal, no path: stop
+  EXPECT_EQ(none.wheels, WheelSpeeds{});
+}
+
+TEST(MotorControl, AlgorithmTwoOverridesThePathNextToAWall) {
+  const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
+  fake::TestWorld w = fake::EmptyWorld(c);
+  fake::FillBox(w.grid, {120 * kIn, 0}, {130 * kIn, 599 * kIn});  // wall 8 in ahead of the apex
+  MotorControlTask task(c, 0.05);
+  AgentState s;
+  s.pose = {100 * kIn, 300 * kIn, 0.0};
+  s.frame = fake::MakeFrame(c, w, s.pose, 0);
+  s.behaviour.goal = Vec2(400 * kIn, 300 * kIn);  // straight through the wall
+  task.Run(s);
+  EXPECT_TRUE(s.avoidance_active);
+  EXPECT_LE(s.wheels.left + s.wheels.right, 1e-12);  // no forward motion
+}
+
+TEST(StuckDetector, FlagsNoProgressWhileTryingToMove) {
+  StuckDetector d(3.0, 0.4572);
+  for (int i = 0; i <= 60; ++i) d.Update(i * 0.05, {1.0 + 0.001 * i, 1.0}, true);
+  EXPECT_TRUE(d.stuck());
+  StuckDetector moving(3.0, 0.4572);
+  for (int i = 0; i <= 100; ++i) moving.Update(i * 0.05, {1.0 + 0.03 * i, 1.0}, true);
+  EXPECT_FALSE(moving.stuck());
+  d.Update(3.05, {1.06, 1.0}, false);  // parked is not stuck
+  EXPECT_FALSE(d.stuck());
+  StuckDetector young(3.0, 0.4572);
+  for (int i = 0; i < 40; ++i) young.Update(i * 0.05, {1.0, 1.0}, true);
+  EXPECT_FALSE(young.stuck());  // not a whole window yet
+}
+
+}  // namespace
+}  // namespace pe::agent
