@@ -116,12 +116,18 @@ bool Evaluator::TurnFree(const Vec2& p, double h_in, double h_out) {
   return e.free;
 }
 
+double Evaluator::TurnDeficit(const Vec2& p) const {
+  // How much closer than the apex radius the knot is to an obstacle: a slope out of the corner.
+  return std::max(0.0, checker_->radii().outer_m - map_->ClearanceLowerBound(p));
+}
+
 void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation& evaluation) {
   assert(path.size >= 2);
   double h_prev = start_heading_rad;
   double length = 0.0, arc = 0.0;
   int collisions = 0;
   int blocked_cells = 0;
+  double turn_deficit = 0.0;
   path.first_blocked_segment = -1;
   path.first_blocked_turn = -1;
   for (int i = 0; i + 1 < path.size; ++i) {
@@ -134,6 +140,7 @@ void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation&
     length += (b - a).norm();
     if (!TurnFree(a, h_prev, h)) {
       ++collisions;
+      turn_deficit += TurnDeficit(a);
       if (path.first_blocked_turn < 0) path.first_blocked_turn = i;
     }
     if (const FootprintChecker::Hits hits = SegmentCollisions(a, b); hits.runs > 0) {
@@ -147,12 +154,13 @@ void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation&
   path.knot_arc_m[path.size - 1] = 0.0;
   if (!TurnFree(path.goal(), h_prev, h_prev)) {
     ++collisions;
+    turn_deficit += TurnDeficit(path.goal());
     if (path.first_blocked_turn < 0) path.first_blocked_turn = path.size - 1;
   }
   path.length_m = length;
   path.arc_m = arc;
   path.collisions = collisions;
-  path.penetration_m = blocked_cells * map_->resolution_m();
+  path.penetration_m = blocked_cells * map_->resolution_m() + turn_deficit;
   path.collides = collisions > 0;
   path.cost = evaluation.Cost(path);
 }

@@ -115,6 +115,7 @@ class Evaluator {
   };
   FootprintChecker::Hits SegmentCollisions(const Vec2& a, const Vec2& b);
   bool TurnFree(const Vec2& p, double h_in, double h_out);
+  double TurnDeficit(const Vec2& p) const;
 
   double apex_m_;
   const FootprintChecker* checker_;

@@ -76,40 +76,76 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
   const Vec2 perp = Vec2(-d.y(), d.x()).normalized();
   const PlannerSettings& s = *ctx.settings;
   RepairMemory& m = path.repair;
-  if (m.active && (*hit - m.anchor).norm() <= s.repair_memory_radius_m) {
-    // Progressive modification: the obstacle turned out bigger than it looked last time.
-    const Vec2 old_knot = m.anchor + m.distance_m * m.direction;
-    const double march = MarchToClear(ctx, m.anchor, m.direction, m.distance_m);
-    const double dist =
-        std::max(m.distance_m * s.repair_growth, march < 0 ? 0.0 : march + s.repair_step_m);
-    const Vec2 q = ctx.Clamp(m.anchor + dist * m.direction);
-    const int j = FindKnot(path, old_knot, 1e-6);
-    if (j >= 0) {
-      path.knots[j] = q;
-    } else if (!InsertAt(path, seg + 1, q, s.max_knots)) {
-      return false;
+  const bool progressive = m.active && (*hit - m.anchor).norm() <= s.repair_memory_radius_m;
+  // Where the knot goes: from the anchor along a side, at growing distances, the first spot where
+  // the knot can turn and the way to it from the segment's start is free in the current belief.
+  Vec2 anchor = *hit;
+  // Push directions: sideways, and sideways tilted towards either end of the segment (a detour
+  // around an obstacle's end often has to go back or ahead as well as out).
+  std::array<Vec2, 6> sides;
+  int n_sides = 0;
+  double start_m = s.repair_step_m;
+  if (progressive) {
+    // The obstacle turned out bigger than it looked last time: same way, further out.
+    anchor = m.anchor;
+    sides[n_sides++] = m.direction;
+    start_m = m.distance_m * s.repair_growth;
+  } else {
+    const double hint = ctx.map->Gradient(*hit).dot(perp);
+    const double side = hint > 0   ? 1.0
+                        : hint < 0 ? -1.0
+                                   : (UniformInt(*ctx.rng, 0, 1) ? 1.0 : -1.0);
+    const Vec2 along = d.normalized();
+    constexpr double kTilt = 0.7;  // ~35 degrees
+    for (const double sd : {side, -side}) {
+      sides[n_sides++] = sd * perp;
+      sides[n_sides++] = (sd * perp + kTilt * along).normalized();
+      sides[n_sides++] = (sd * perp - kTilt * along).normalized();
     }
-    m.distance_m = dist;
-    ++m.attempts;
-    return true;
   }
-  // A fresh repair: push sideways, towards rising clearance when the field tells which side.
-  const double side_hint = ctx.map->Gradient(*hit).dot(perp);
-  const double side = side_hint > 0   ? 1.0
-                      : side_hint < 0 ? -1.0
-                                      : (UniformInt(*ctx.rng, 0, 1) ? 1.0 : -1.0);
-  const Vec2 dir = side * perp;
-  const double march = MarchToClear(ctx, *hit, dir, 0.0);
-  if (march < 0) return false;
-  const double dist = march + s.repair_step_m;
-  const Vec2 q = ctx.Clamp(*hit + dist * dir);
-  if (!InsertAt(path, seg + 1, q, s.max_knots)) {
+  // Candidates along each side at geometrically growing distances; the best is the one whose two
+  // new segments cross the fewest obstacles (then the least deep), and a fully free detour ends
+  // the search at once.
+  const double need = ctx.checker->radii().outer_m;
+  constexpr int kTries = 10;
+  const FootprintChecker::Hits before = ctx.checker->SegmentCollisions(a, b);
+  long best_score = static_cast<long>(before.runs) * 100000 + before.cells;
+  Vec2 best_q = Vec2::Zero();
+  Vec2 best_dir = Vec2::Zero();
+  double best_dist = -1.0;
+  for (int k = 0; k < n_sides && best_score > 0; ++k) {
+    double dist = start_m;
+    for (int t = 0; t < kTries; ++t, dist *= 1.5) {
+      const Vec2 q = anchor + dist * sides[k];
+      if (q != ctx.Clamp(q)) break;
+      if (ctx.map->ClearanceLowerBound(q) < need) continue;
+      const FootprintChecker::Hits h1 = ctx.checker->SegmentCollisions(a, q);
+      const long score1 = static_cast<long>(h1.runs) * 100000 + h1.cells;
+      if (score1 >= best_score && !(progressive && h1.runs == 0)) continue;  // cannot win
+      const FootprintChecker::Hits h2 = ctx.checker->SegmentCollisions(q, b);
+      const long score = static_cast<long>(h1.runs + h2.runs) * 100000 + h1.cells + h2.cells;
+      // In progressive mode the first spot that clears the way from a is taken: further out
+      // than last time, even when the far side is still blocked.
+      if (score < best_score || (progressive && h1.runs == 0 && best_dist < 0)) {
+        best_score = score;
+        best_q = q;
+        best_dir = sides[k];
+        best_dist = dist;
+        if (score == 0) break;
+      }
+    }
+  }
+  if (best_dist < 0) return false;
+  const int j = progressive ? FindKnot(path, m.anchor + m.distance_m * m.direction, 1e-6) : -1;
+  if (j >= 0) {
+    path.knots[j] = best_q;
+  } else if (!InsertAt(path, seg + 1, best_q, s.max_knots)) {
     // Full path: move the nearer interior end of the segment instead.
-    const int j = seg + 1 < path.size - 1 ? seg + 1 : seg;
-    if (j <= 0) return false;
-    path.knots[j] = q;
+    const int e = seg + 1 < path.size - 1 ? seg + 1 : seg;
+    if (e <= 0) return false;
+    path.knots[e] = best_q;
   }
-  m = {true, *hit, dir, dist, 1};
+  m = {true, anchor, best_dir, best_dist, progressive ? m.attempts + 1 : 1};
   return true;
 }
 
@@ -199,12 +235,16 @@ bool RepairCollision(Path& path, const OperatorContext& ctx) {
 bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx) {
   const int i = UniformInt(*ctx.rng, 1, a.size - 1);  // a[0, i)
   const int j = UniformInt(*ctx.rng, 1, b.size - 1);  // b[j, end)
-  const int n = i + (b.size - j);
-  if (n > ctx.settings->max_knots || n > kMaxKnots) return false;
-  child = a;
-  for (int k = j; k < b.size; ++k) child.knots[i + k - j] = b.knots[k];
-  child.size = n;
-  child.knots[0] = a.knots[0];  // same robot position in every path
+  Path out = a;
+  out.size = i;
+  for (int k = j; k < b.size; ++k) {
+    // Parents share ancestors: skip a knot equal to the one before it (a zero-length segment).
+    if ((b.knots[k] - out.knots[out.size - 1]).squaredNorm() < 1e-18 && k + 1 < b.size) continue;
+    if (out.size >= std::min(ctx.settings->max_knots, kMaxKnots)) return false;
+    out.knots[out.size++] = b.knots[k];
+  }
+  if (out.size < 2) return false;
+  child = out;
   return true;
 }
 

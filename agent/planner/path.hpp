@@ -32,7 +32,7 @@ struct Path {
       0;  // C: obstacle crossings of the segments (runs of blocked cells) + blocked turns
   double length_m = 0.0;       // sum of segment lengths (before the paper's zeroing)
   double arc_m = 0.0;          // sum of apex arc lengths
-  double penetration_m = 0.0;  // cells' worth of segment inside blocked cells (x resolution)
+  double penetration_m = 0.0;  // segment inside blocked cells + blocked turns' clearance deficit
   double cost = 0.0;           // F
   std::array<double, kMaxKnots> knot_arc_m{};  // apex arc at each knot (0 at the goal)
   // Index of the first blocked segment (i -> i+1), or -1; first blocked turn knot, or -1.

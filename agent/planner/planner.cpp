@@ -239,6 +239,13 @@ void Planner::Cycle() {
   credit_[k] = decay * credit_[k] + (1.0 - decay) * (improved ? 1.0 : 0.0);
   if (!applied) return;
   if (improved) ++stats_.op_improvements[k];
+  // A copy of a path already held would only crowd out diversity.
+  for (const Path& p : population_) {
+    if (p.cost == child_.cost && p.size == child_.size && p.collides == child_.collides) {
+      ++stats_.duplicates_rejected;
+      return;
+    }
+  }
   const int worst = Worst();
   if (Better(population_[worst], child_)) return;
   population_[worst] = child_;

@@ -34,10 +34,11 @@ namespace pe::planner {
 
 struct PlannerStats {
   std::uint64_t cycles = 0;
-  std::uint64_t children_accepted = 0;   // replaced the worst path
-  std::uint64_t best_switches = 0;       // Best() became another path
-  std::uint64_t jerky_switches = 0;      // of those, first heading changed > switch_heading_rad
-  std::uint64_t switches_held_back = 0;  // better paths not taken because of the hysteresis
+  std::uint64_t children_accepted = 0;    // replaced the worst path
+  std::uint64_t duplicates_rejected = 0;  // children equal to a path already held
+  std::uint64_t best_switches = 0;        // Best() became another path
+  std::uint64_t jerky_switches = 0;       // of those, first heading changed > switch_heading_rad
+  std::uint64_t switches_held_back = 0;   // better paths not taken because of the hysteresis
   double last_switch_heading_change_rad = 0.0;  // first-segment heading change at the last switch
   std::array<std::uint64_t, kOpCount> op_uses{};
   std::array<std::uint64_t, kOpCount> op_improvements{};  // child better than its parent
