@@ -66,7 +66,9 @@ void MotorControlTask::Run(AgentState& state) {
   have_last_turn_ = true;
   state.turn_rate_cmd_rps = turn;
 
-  const bool trying = (desired.left + desired.right) / 2.0 > 0.05;
+  // Trying to move: any wheel commanded, turning in place included (pure pursuit spinning towards
+  // the goal while Algorithm 2 turns it back away is a livelock the random walk must break).
+  const bool trying = std::abs(desired.left) + std::abs(desired.right) > 0.05;
   state.stuck = stuck_.Update(state.now_s, state.pose.position(), trying);
 }
 

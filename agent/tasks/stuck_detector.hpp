@@ -1,6 +1,7 @@
 #pragma once
-// Stuck: while the robot is trying to move forward it has moved less than `distance_m` over the
-// last `window_s` of sensor time. A level signal that the behaviour layer consumes.
+// Stuck: while the robot is trying to move (any wheel commanded) it has moved less than
+// `distance_m` over the last `window_s` of sensor time. A level signal that the behaviour layer
+// consumes.
 
 #include <deque>
 
@@ -11,7 +12,7 @@ namespace pe::agent {
 class StuckDetector {
  public:
   StuckDetector(double window_s, double distance_m);
-  // trying_to_move: the desired (pre-avoidance) forward speed is positive. Not trying clears
+  // trying_to_move: the desired (pre-avoidance) command is not zero. Not trying clears
   // the history. Returns the stuck level.
   bool Update(double now_s, const Vec2& position, bool trying_to_move);
   bool stuck() const { return stuck_; }
