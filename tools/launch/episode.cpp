@@ -87,6 +87,7 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
   if (request.mode == "realtime") {
     sim_argv.insert(sim_argv.end(), {"--speed", std::to_string(request.speed)});
   }
+  if (request.record) sim_argv.insert(sim_argv.end(), {"--truth-out", dir + "/truth.csv"});
   sim_argv.insert(sim_argv.end(), request.sim_args.begin(), request.sim_args.end());
   auto sim = std::make_unique<ChildProcess>(sim_argv, dir + "/sim.out", dir + "/sim.err");
 
@@ -98,6 +99,9 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
     if (const auto it = request.policy_by_role.find(agent.role);
         it != request.policy_by_role.end()) {
       argv.insert(argv.end(), {"--policy", it->second});
+    }
+    if (request.record) {
+      argv.insert(argv.end(), {"--summary-out", dir + "/summary_" + agent.id + ".json"});
     }
     agents.push_back(std::make_unique<ChildProcess>(argv, dir + "/agent_" + agent.id + ".out",
                                                     dir + "/agent_" + agent.id + ".err"));

@@ -22,6 +22,9 @@ struct EpisodeRequest {
   std::string log_path;              // "" = no lcm-logger
   std::string work_dir;              // configs and process output; "" = a temporary folder
   bool keep_work_dir = false;
+  // Record the episode into work_dir: pe_sim's ground truth (truth.csv) and each agent's own
+  // account (summary_<id>.json: time per behaviour, first sighting, predictions).
+  bool record = false;
   std::map<std::string, std::string> policy_by_role;  // role -> scripted policy (tests, baselines)
   std::map<std::string, std::string>
       agent_overrides;                      // "section.key" -> YAML value for agent configs

@@ -1,0 +1,12 @@
+# The paper's experiment (section VI): three pursuer speed advantages on the arena, 50 episodes each.
+name: paper
+episodes: 50
+first_seed: 1
+scenarios:
+  - {name: scen1_0pct, file: ../scenarios/arena_0pct.yaml, pursuer_speed_advantage_pct: 0}
+  - {name: scen2_10pct, file: ../scenarios/arena_10pct.yaml, pursuer_speed_advantage_pct: 10}
+  - {name: scen3_20pct, file: ../scenarios/arena_20pct.yaml, pursuer_speed_advantage_pct: 20}
+behaviours:
+  prediction: true
+  smart_seeding: true
+  flee: true

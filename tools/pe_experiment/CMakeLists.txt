@@ -1,0 +1,8 @@
+add_library(pe_experiment_lib STATIC episode_record.cpp experiment_config.cpp figures.cpp report.cpp
+  stats.cpp)
+target_include_directories(pe_experiment_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(pe_experiment_lib PUBLIC pe_common pe_mapio opencv::imgproc opencv::imgcodecs
+  nlohmann_json::nlohmann_json)
+add_executable(pe_experiment main.cpp)
+target_link_libraries(pe_experiment PRIVATE pe_experiment_lib pe_launch CLI11::CLI11)
+install(TARGETS pe_experiment RUNTIME DESTINATION bin)

@@ -1,0 +1,57 @@
+#pragma once
+// One played episode as the experiment keeps it: the launcher's result, the ground-truth paths
+// (pe_sim --truth-out) and each agent's own account (pe_agent --summary-out: time per behaviour,
+// first sighting, predictions).
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "common/geometry.hpp"
+
+namespace pe::experiment {
+
+struct TimedPoint {
+  double t_s = 0.0;
+  Vec2 p = Vec2::Zero();
+};
+
+struct AgentAccount {
+  std::map<std::string, double> mode_time_s;
+  double first_sighting_s = -1.0;  // -1: never saw the other robot
+  struct Prediction {
+    double t_s = 0.0;         // when it was made
+    double target_t_s = 0.0;  // when the evader should be there
+    Vec2 p = Vec2::Zero();
+  };
+  std::vector<Prediction> predictions;
+};
+
+struct EpisodeRecord {
+  std::string scenario;
+  int scenario_index = 0;
+  std::int64_t seed = 0;
+  std::string outcome;  // pursuer_won | evader_won | timeout | aborted | failed
+  std::string reason;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  double evader_goal_distance_in = 0.0;
+  double pursuer_evader_distance_in = 0.0;
+  std::vector<TimedPoint> pursuer_path;
+  std::vector<TimedPoint> evader_path;
+  AgentAccount pursuer;
+  AgentAccount evader;
+
+  // Mean distance between each prediction and where the evader really was at its target time
+  // [in]; NaN when the pursuer made no prediction that the episode lived to check.
+  double MeanPredictionErrorIn() const;
+};
+
+// Reads pe_sim's truth CSV: pursuer and evader paths (the first robot of each role).
+void ReadTruthCsv(const std::string& path, const std::string& pursuer_id,
+                  const std::string& evader_id, EpisodeRecord& record);
+// Reads a pe_agent summary JSON; a missing file leaves the account empty.
+AgentAccount ReadAgentSummary(const std::string& path);
+
+}  // namespace pe::experiment

@@ -1,0 +1,183 @@
+// pe_experiment [EXPERIMENT.yaml] [-j N] [--out DIR] [--episodes N] [--no-prediction] ...
+// Plays scenarios x episodes, each a real episode (pe_sim + two pe_agent processes over LCM in
+// lockstep, on an LCM URL of its own), in parallel, and writes Table I, Fig. 5, Fig. 6 and
+// episodes.csv into the output folder.
+
+#include <signal.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <mutex>
+#include <thread>
+
+#include "common/input_error.hpp"
+#include "common/map_io.hpp"
+#include "common/scenario.hpp"
+#include "tools/launch/child_process.hpp"
+#include "tools/launch/episode.hpp"
+#include "tools/pe_experiment/episode_record.hpp"
+#include "tools/pe_experiment/experiment_config.hpp"
+#include "tools/pe_experiment/figures.hpp"
+#include "tools/pe_experiment/report.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using pe::experiment::EpisodeRecord;
+
+std::atomic<bool> g_stop{false};
+void OnSignal(int) { g_stop = true; }
+
+struct Job {
+  int scenario_index = 0;
+  std::int64_t seed = 0;
+};
+
+EpisodeRecord PlayEpisode(const pe::experiment::ExperimentConfig& config, const Job& job,
+                          const pe::Scenario& scenario, const std::string& work_root) {
+  const auto& entry = config.scenarios[job.scenario_index];
+  pe::launch::EpisodeRequest request;
+  request.scenario_path = entry.file;
+  request.seed = job.seed;
+  request.agent_overrides = config.AgentOverrides();
+  request.work_dir = work_root + "/" + entry.name + "_" + std::to_string(job.seed);
+  request.record = true;
+  request.stop = &g_stop;
+  const pe::launch::EpisodeResult r = pe::launch::RunEpisode(request);
+
+  EpisodeRecord rec;
+  rec.scenario = entry.name;
+  rec.scenario_index = job.scenario_index;
+  rec.seed = job.seed;
+  rec.wall_time_s = r.wall_time_s;
+  rec.outcome = r.finished ? r.outcome : "failed";
+  rec.reason = r.finished ? r.sim.value("reason", "") : r.failure;
+  rec.sim_time_s = r.sim.value("sim_time_s", 0.0);
+  rec.evader_goal_distance_in = r.sim.value("evader_goal_distance_in", 0.0);
+  rec.pursuer_evader_distance_in = r.sim.value("pursuer_evader_distance_in", 0.0);
+  const std::string& pid = scenario.robots[scenario.pursuer_index()].id;
+  const std::string& eid = scenario.robots[scenario.first_evader_index()].id;
+  pe::experiment::ReadTruthCsv(request.work_dir + "/truth.csv", pid, eid, rec);
+  rec.pursuer = pe::experiment::ReadAgentSummary(request.work_dir + "/summary_" + pid + ".json");
+  rec.evader = pe::experiment::ReadAgentSummary(request.work_dir + "/summary_" + eid + ".json");
+  if (r.finished) fs::remove_all(request.work_dir);  // a failed episode keeps its output
+  return rec;
+}
+
+std::string DefaultExperiment() {
+  for (const fs::path& p : {fs::path("maps/experiments/paper.yaml"),
+                            fs::path(pe::launch::ExecutableDir()) /
+                                "../share/pursuit_evasion/maps/experiments/paper.yaml"}) {
+    if (fs::exists(p)) return p.string();
+  }
+  return "maps/experiments/paper.yaml";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Reproduce the paper's experiments: Table I, Fig. 5, Fig. 6"};
+  std::string experiment_path = DefaultExperiment();
+  std::string out_dir = "out/experiment";
+  int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  int episodes = 0;
+  bool no_prediction = false, no_smart_seeding = false, no_flee = false;
+  app.add_option("experiment", experiment_path, "Experiment YAML file")->capture_default_str();
+  app.add_option("-j,--jobs", jobs, "Episodes in parallel")
+      ->check(CLI::Range(1, 256))
+      ->capture_default_str();
+  app.add_option("--out", out_dir, "Output folder")->capture_default_str();
+  app.add_option("--episodes", episodes, "Episodes per scenario (default: the file's)")
+      ->check(CLI::Range(1, 100000));
+  app.add_flag("--no-prediction", no_prediction, "Ablation: the pursuer does not predict");
+  app.add_flag("--no-smart-seeding", no_smart_seeding, "Ablation: no seeding at the last sighting");
+  app.add_flag("--no-flee", no_flee, "Ablation: the evader never flees");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : pe::kExitBadInput;
+  }
+
+  try {
+    pe::experiment::ExperimentConfig config = pe::experiment::LoadExperimentConfig(experiment_path);
+    if (episodes > 0) config.episodes = episodes;
+    if (no_prediction) config.prediction = false;
+    if (no_smart_seeding) config.smart_seeding = false;
+    if (no_flee) config.flee = false;
+    std::vector<pe::Scenario> scenarios;
+    std::vector<pe::MapData> maps;
+    for (const auto& e : config.scenarios) {
+      scenarios.push_back(pe::LoadScenario(e.file));
+      maps.push_back(pe::LoadMap(scenarios.back().map_path));
+      pe::CheckScenarioOnMap(scenarios.back(), maps.back().grid);
+    }
+    fs::create_directories(out_dir);
+    const std::string work_root = out_dir + "/episodes_work";
+    fs::create_directories(work_root);
+
+    std::vector<Job> queue;
+    for (int s = 0; s < static_cast<int>(config.scenarios.size()); ++s) {
+      for (int i = 0; i < config.episodes; ++i) queue.push_back({s, config.first_seed + i});
+    }
+    std::vector<EpisodeRecord> records(queue.size());
+    std::atomic<std::size_t> next{0};
+    std::mutex progress_mutex;
+    int done = 0, evader_wins = 0, pursuer_wins = 0, other = 0;
+    signal(SIGINT, OnSignal);
+    signal(SIGTERM, OnSignal);
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto worker = [&] {
+      while (!g_stop) {
+        const std::size_t k = next++;
+        if (k >= queue.size()) return;
+        records[k] = PlayEpisode(config, queue[k], scenarios[queue[k].scenario_index], work_root);
+        std::lock_guard<std::mutex> lock(progress_mutex);
+        ++done;
+        evader_wins += records[k].outcome == "evader_won";
+        pursuer_wins += records[k].outcome == "pursuer_won";
+        other += records[k].outcome != "evader_won" && records[k].outcome != "pursuer_won";
+        const double elapsed =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        const double left = elapsed / done * (queue.size() - done);
+        std::cerr << "\r[" << done << "/" << queue.size() << "] evader " << evader_wins
+                  << ", pursuer " << pursuer_wins << ", other " << other << "; "
+                  << static_cast<int>(elapsed) << " s elapsed, about " << static_cast<int>(left)
+                  << " s left   " << std::flush;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
+    for (auto& t : pool) t.join();
+    std::cerr << "\n";
+    const double wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (g_stop) {
+      std::cerr << "pe_experiment: interrupted after " << done << " episodes; nothing written\n";
+      return 130;
+    }
+    fs::remove_all(work_root);  // only failed episodes left anything; they are in episodes.csv
+    pe::experiment::WriteEpisodesCsv(records, out_dir + "/episodes.csv");
+    const std::string md = pe::experiment::WriteTable1(config, records, out_dir, wall_s);
+    for (std::size_t s = 0; s < config.scenarios.size(); ++s) {
+      pe::experiment::DrawPathsFigure(maps[s], scenarios[s], records, config.scenarios[s].name,
+                                      out_dir + "/fig5_paths_" + config.scenarios[s].name + ".png");
+    }
+    pe::experiment::DrawBehaviourFigure(config, records, out_dir + "/fig6_behaviours.png");
+    std::cout << md << "\nWrote " << out_dir
+              << "/ (table1.md/.csv/.json, episodes.csv, fig5_paths_*"
+              << ".png, fig6_behaviours.png) in " << wall_s << " s of wall time with -j " << jobs
+              << ".\n";
+    return 0;
+  } catch (const pe::InputError& e) {
+    std::cerr << "pe_experiment: " << e.what() << "\n";
+    return pe::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "pe_experiment: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,22 @@
+#pragma once
+// The experiment's tables: episodes.csv (one row per episode) and Table I (md, csv, json) with
+// 95 % confidence intervals, beside the paper's own Table I.
+
+#include <string>
+#include <vector>
+
+#include "tools/pe_experiment/episode_record.hpp"
+#include "tools/pe_experiment/experiment_config.hpp"
+
+namespace pe::experiment {
+
+// The behaviour (mode) names seen across all episodes, per role, sorted.
+std::vector<std::string> ModeNames(const std::vector<EpisodeRecord>& records, bool pursuer);
+
+void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::string& path);
+
+// Writes table1.md, table1.csv and table1.json into `dir`; returns the markdown.
+std::string WriteTable1(const ExperimentConfig& config, const std::vector<EpisodeRecord>& records,
+                        const std::string& dir, double wall_time_s);
+
+}  // namespace pe::experiment
