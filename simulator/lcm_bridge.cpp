@@ -14,7 +14,7 @@ constexpr int kQueueCapacity = 1000;
 }  // namespace
 
 LcmBridge::LcmBridge(const std::string& url, const std::vector<std::string>& robot_ids, int stop_fd)
-    : lcm_(std::make_unique<lcm::LCM>(url)), stop_fd_(stop_fd) {
+    : lcm_(std::make_unique<lcm::LCM>(url)), robot_ids_(robot_ids), stop_fd_(stop_fd) {
   if (!lcm_->good()) {
     throw std::runtime_error(
         "cannot start LCM on '" + (url.empty() ? std::string("(default)") : url) +
@@ -38,7 +38,9 @@ void LcmBridge::MotorSink::Handle(const lcm::ReceiveBuffer* rbuf, const std::str
 
 void LcmBridge::OnMotor(const lcm::ReceiveBuffer* rbuf, int robot) {
   if (!handler_) return;
-  if (scratch_.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+  // Undecodable (truncated, another type fingerprint) or addressed to another robot: rejected.
+  if (scratch_.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0 ||
+      scratch_.robot_id != robot_ids_[static_cast<std::size_t>(robot)]) {
     handler_(robot, nullptr);
     return;
   }
@@ -69,7 +71,16 @@ bool LcmBridge::Poll(std::chrono::microseconds timeout) {
   tv.tv_usec = static_cast<suseconds_t>(timeout.count() % 1000000);
   const int n = select(max_fd + 1, &fds, nullptr, nullptr, &tv);
   if (n > 0 && stop_fd_ >= 0 && FD_ISSET(stop_fd_, &fds)) return false;
-  if (n > 0 && FD_ISSET(fd, &fds)) lcm_->handle();
+  if (n <= 0 || !FD_ISSET(fd, &fds)) return true;
+  lcm_->handle();
+  // Drain what else is already queued without waiting again.
+  for (int i = 0; i < 64; ++i) {
+    FD_ZERO(&fds);
+    FD_SET(fd, &fds);
+    timeval zero{};
+    if (select(fd + 1, &fds, nullptr, nullptr, &zero) <= 0) break;
+    lcm_->handle();
+  }
   return true;
 }
 

@@ -39,6 +39,7 @@ class LcmBridge : public Bus {
   void OnMotor(const lcm::ReceiveBuffer* rbuf, int robot);
 
   std::unique_ptr<lcm::LCM> lcm_;
+  std::vector<std::string> robot_ids_;
   std::vector<std::string> sensor_channels_;
   std::vector<std::unique_ptr<MotorSink>> sinks_;
   int stop_fd_;

@@ -45,7 +45,7 @@ void RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings) 
       sim.FillFrame(static_cast<int>(r), frames[r]);
       answered[r] = 0;
       link.SendFrame(static_cast<int>(r), frames[r], false);
-      last_sent[r] = start;
+      last_sent[r] = Clock::now();
     }
     pending = n;
     bool stop = false;
@@ -64,17 +64,20 @@ void RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings) 
       }
       Clock::time_point wake = start + limit;
       for (std::size_t r = 0; r < nu; ++r) {
-        if (answered[r]) continue;
-        if (now - last_sent[r] >= resend) {
-          link.SendFrame(static_cast<int>(r), frames[r], true);
-          last_sent[r] = now;
-        }
-        wake = std::min(wake, last_sent[r] + resend);
+        if (!answered[r]) wake = std::min(wake, last_sent[r] + resend);
       }
       const auto wait = std::chrono::duration_cast<std::chrono::microseconds>(wake - now);
       if (!link.bus().Poll(std::max(wait, std::chrono::microseconds(0)))) {
         stop = true;
         break;
+      }
+      // Resend what is still unanswered once its wait is over (after polling, so that answers
+      // already queued are seen first).
+      now = Clock::now();
+      for (std::size_t r = 0; r < nu && pending > 0; ++r) {
+        if (answered[r] || now - last_sent[r] < resend) continue;
+        link.SendFrame(static_cast<int>(r), frames[r], true);
+        last_sent[r] = now;
       }
     }
     if (stop) {

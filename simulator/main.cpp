@@ -75,7 +75,7 @@ int BlockStopSignals() {
   return signalfd(-1, &set, SFD_CLOEXEC);
 }
 
-int Run(const Options& opt) {
+int Run(const Options& opt, int stop_fd) {
   pe::Scenario scenario = pe::LoadScenario(opt.scenario);
   const pe::MapData map = pe::LoadMap(scenario.map_path);
   pe::CheckScenarioOnMap(scenario, map.grid);
@@ -84,7 +84,6 @@ int Run(const Options& opt) {
 
   std::vector<std::string> ids;
   for (const pe::RobotSpec& r : scenario.robots) ids.push_back(r.id);
-  const int stop_fd = BlockStopSignals();
   pe::sim::LcmBridge bridge(opt.lcm_url, ids, stop_fd);
   pe::sim::Simulation sim(scenario, map.grid, nonce);
   pe::sim::Link link(bridge, nonce, opt.faults, scenario.seed);
@@ -139,13 +138,14 @@ int Run(const Options& opt) {
     << ",\"commands_rejected\":" << c.commands_rejected
     << ",\"commands_clamped\":" << c.commands_clamped << "}";
   std::cout << j.str() << std::endl;
-  if (stop_fd >= 0) close(stop_fd);
   return sim.state().outcome == pe::sim::Outcome::kAborted ? kExitAborted : 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // First, so that a stop during loading is not lost: it ends the episode at its first wait.
+  const int stop_fd = BlockStopSignals();
   Options opt;
   CLI::App app{"pe_sim: the pursuit-evasion simulator (one episode over LCM)"};
   app.add_option("scenario", opt.scenario, "scenario YAML file")->required();
@@ -192,7 +192,7 @@ int main(int argc, char** argv) {
     return pe::kExitBadInput;
   }
   try {
-    return Run(opt);
+    return Run(opt, stop_fd);
   } catch (const pe::InputError& e) {
     std::cerr << "pe_sim: " << e.what() << "\n";
     return pe::kExitBadInput;

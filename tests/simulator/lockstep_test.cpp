@@ -133,6 +133,27 @@ class Recorder : public LcmThread {
   pe::episode_status_t episode_{};
 };
 
+// Counts messages on one channel, to wait for the simulator to be up instead of sleeping.
+class Counter : public LcmThread {
+ public:
+  Counter(const std::string& url, std::string channel) : channel_(std::move(channel)) {
+    Start(url);
+  }
+  ~Counter() override { Join(); }
+  // Waits (bounded) until at least n messages were heard.
+  bool WaitFor(int n, std::chrono::milliseconds timeout = 10s) {
+    const auto end = std::chrono::steady_clock::now() + timeout;
+    while (count_ < n && std::chrono::steady_clock::now() < end) std::this_thread::sleep_for(5ms);
+    return count_ >= n;
+  }
+
+ private:
+  void Setup(lcm::LCM& lcm) override { lcm.subscribe(channel_, &Counter::On, this); }
+  void On(const lcm::ReceiveBuffer*, const std::string&) { ++count_; }
+  std::string channel_;
+  std::atomic<int> count_{0};
+};
+
 std::string Scenario(double time_limit_s) {
   const std::string path = pe::test::TempDir() + "/open_test.yaml";
   std::ifstream in(pe::test::SourcePath("maps/scenarios/open.yaml"));
@@ -237,8 +258,9 @@ TEST(Lockstep, SilentRobotAbortsTheEpisodeNamingIt) {
 
 TEST(Lockstep, StartupHandshakeWaitsForLateAgents) {
   const std::string url = pe::test::UniqueLcmUrl();
+  Counter frames(url, "SENSORS_E1");
   Process sim(SimArgs(Scenario(1.0), url, {"--mode", "lockstep"}));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(frames.WaitFor(3));  // tick 0 is being repeated: nobody answers yet
   FakeAgent p(url, "P1");
   FakeAgent e(url, "E1");
   const auto code = sim.Wait(30s);
@@ -252,8 +274,9 @@ TEST(Lockstep, StartupHandshakeWaitsForLateAgents) {
 TEST(Lockstep, SigtermEndsTheEpisodeAsInterrupted) {
   const std::string url = pe::test::UniqueLcmUrl();
   Recorder rec(url);
+  Counter frames(url, "SENSORS_P1");
   Process sim(SimArgs(Scenario(10.0), url, {"--mode", "lockstep"}));
-  std::this_thread::sleep_for(300ms);
+  ASSERT_TRUE(frames.WaitFor(1));
   sim.Signal(SIGTERM);
   const auto code = sim.Wait(5s);
   ASSERT_TRUE(code.has_value());

@@ -1,0 +1,142 @@
+// The lockstep clock and the command checks, in process with a scripted bus (no LCM).
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <deque>
+#include <random>
+
+#include "simulator/lockstep_clock.hpp"
+#include "tests/simulator/test_world.hpp"
+
+namespace pe::sim {
+namespace {
+
+// A bus whose "agents" answer every published frame with the replies a script returns.
+class ScriptedBus : public Bus {
+ public:
+  using Agent = std::function<std::vector<pe::motor_command_t>(int, const pe::sensor_frame_t&)>;
+  explicit ScriptedBus(Agent agent) : agent_(std::move(agent)) {}
+
+  void SetCommandHandler(CommandHandler h) override { handler_ = std::move(h); }
+  void PublishFrame(int robot, const pe::sensor_frame_t& f) override {
+    for (const auto& m : agent_(robot, f)) queue_.push_back({robot, m});
+  }
+  void PublishTruth(const pe::world_state_t& w) override {
+    std::vector<char> buf(static_cast<std::size_t>(w.getEncodedSize()));
+    w.encode(buf.data(), 0, static_cast<int>(buf.size()));
+    truth.emplace_back(buf.begin(), buf.end());
+  }
+  void PublishEpisode(const pe::episode_status_t&) override {}
+  void PublishProvenance(const pe::provenance_t&) override {}
+  bool Poll(std::chrono::microseconds) override {
+    while (!queue_.empty()) {
+      const auto [robot, msg] = queue_.front();
+      queue_.pop_front();
+      if (handler_) handler_(robot, &msg);
+    }
+    return true;
+  }
+
+  std::vector<std::string> truth;
+
+ private:
+  Agent agent_;
+  CommandHandler handler_;
+  std::deque<std::pair<int, pe::motor_command_t>> queue_;
+};
+
+pe::motor_command_t Answer(const pe::sensor_frame_t& f, double left, double right) {
+  pe::motor_command_t m;
+  m.nonce = f.nonce;
+  m.utime = f.utime;
+  m.tick = f.tick;
+  m.robot_id = f.robot_id;
+  m.left = left;
+  m.right = right;
+  return m;
+}
+
+Scenario ShortScenario() {
+  Scenario s = test::TwoRobots({1.0, 1.0, 0.3}, {5.0, 5.0, 2.0});
+  s.time_limit_s = 0.5;  // 10 ticks
+  return s;
+}
+
+TEST(LockstepClock, RejectsWrongNonceTickAndNaNAndClampsOutOfRange) {
+  const OccupancyGrid grid = test::FreeGrid();
+  const Scenario s = ShortScenario();
+  Simulation sim(s, grid, 99);
+  ScriptedBus bus([](int, const pe::sensor_frame_t& f) {
+    pe::motor_command_t other = Answer(f, 1, 1);
+    other.nonce = f.nonce + 1;
+    pe::motor_command_t future = Answer(f, 1, 1);
+    future.tick = f.tick + 5;
+    return std::vector<pe::motor_command_t>{other, Answer(f, std::nan(""), 1), future,
+                                            Answer(f, 1, std::numeric_limits<double>::infinity()),
+                                            Answer(f, 2.0, 0.5)};
+  });
+  Link link(bus, 99, {}, 1);
+  RunLockstep(sim, link, {});
+  EXPECT_EQ(sim.state().outcome, Outcome::kTimeout);
+  EXPECT_EQ(sim.tick(), 10);
+  EXPECT_EQ(link.counters().commands_rejected, 4 * 2 * 10);
+  EXPECT_EQ(link.counters().commands_received, 2 * 10);
+  EXPECT_EQ(link.counters().commands_clamped, 2 * 10);
+  EXPECT_DOUBLE_EQ(sim.world().robot(0).wheels.left_mps, s.robots[0].max_wheel_speed_mps);
+  EXPECT_DOUBLE_EQ(sim.world().robot(0).wheels.right_mps, 0.5 * s.robots[0].max_wheel_speed_mps);
+  EXPECT_EQ(bus.truth.size(), 10u);
+}
+
+TEST(LockstepClock, LostAnswersAreResentAndTruthIsUnchanged) {
+  const OccupancyGrid grid = test::FreeGrid();
+  const Scenario s = ShortScenario();
+  const auto policy = [](const pe::sensor_frame_t& f) {
+    return Answer(f, 0.5 + 0.05 * static_cast<double>(f.tick % 7), 0.8);
+  };
+  const auto run = [&](double loss, std::int64_t* resent) {
+    Simulation sim(s, grid, 5);
+    std::mt19937_64 rng(3);
+    ScriptedBus bus([&](int, const pe::sensor_frame_t& f) {
+      if (std::uniform_real_distribution<double>(0, 1)(rng) < loss) {
+        return std::vector<pe::motor_command_t>{};
+      }
+      return std::vector<pe::motor_command_t>{policy(f)};
+    });
+    Link link(bus, 5, {}, 1);
+    LockstepSettings settings;
+    settings.resend_s = 0.0001;
+    RunLockstep(sim, link, settings);
+    *resent = link.counters().frames_resent;
+    return bus.truth;
+  };
+  std::int64_t resent_clean = 0;
+  std::int64_t resent_lossy = 0;
+  const auto clean = run(0.0, &resent_clean);
+  const auto lossy = run(0.4, &resent_lossy);
+  EXPECT_EQ(resent_clean, 0);
+  EXPECT_GT(resent_lossy, 0);
+  ASSERT_EQ(clean.size(), 10u);
+  EXPECT_EQ(lossy, clean);
+}
+
+TEST(LockstepClock, SilentRobotAbortsNamingIt) {
+  const OccupancyGrid grid = test::FreeGrid();
+  const Scenario s = ShortScenario();
+  Simulation sim(s, grid, 5);
+  ScriptedBus bus([](int robot, const pe::sensor_frame_t& f) {
+    if (robot == 1 && f.tick >= 3) return std::vector<pe::motor_command_t>{};
+    return std::vector<pe::motor_command_t>{Answer(f, 0, 0)};
+  });
+  Link link(bus, 5, {}, 1);
+  LockstepSettings settings;
+  settings.silence_timeout_s = 0.05;
+  RunLockstep(sim, link, settings);
+  EXPECT_EQ(sim.state().outcome, Outcome::kAborted);
+  EXPECT_NE(sim.state().reason.find("E1"), std::string::npos) << sim.state().reason;
+  EXPECT_EQ(sim.state().reason.find("P1"), std::string::npos) << sim.state().reason;
+  EXPECT_EQ(sim.tick(), 3);
+}
+
+}  // namespace
+}  // namespace pe::sim
