@@ -66,6 +66,10 @@ int FindKnot(const Path& path, const Vec2& q, double tol_m) {
   return best;
 }
 
+FootprintChecker::Hits Sum(const FootprintChecker::Hits& x, const FootprintChecker::Hits& y) {
+  return {x.runs + y.runs, x.cells + y.cells};
+}
+
 bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
   const Vec2 a = path.knots[seg];
   const Vec2 b = path.knots[seg + 1];
@@ -87,8 +91,13 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
   double start_m = s.repair_step_m;
   if (progressive) {
     // The obstacle turned out bigger than it looked last time: same way, further out.
+    // The remembered direction, and the same side tilted either way (spiralling round).
     anchor = m.anchor;
-    sides[n_sides++] = m.direction;
+    constexpr double kC = 0.819, kS = 0.574;  // cos, sin of 35 degrees
+    const Vec2 md = m.direction;
+    sides[n_sides++] = md;
+    sides[n_sides++] = Vec2(kC * md.x() - kS * md.y(), kS * md.x() + kC * md.y());
+    sides[n_sides++] = Vec2(kC * md.x() + kS * md.y(), -kS * md.x() + kC * md.y());
     start_m = m.distance_m * s.repair_growth;
   } else {
     const double hint = ctx.map->Gradient(*hit).dot(perp);
@@ -108,37 +117,58 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
   // the search at once.
   const double need = ctx.checker->radii().outer_m;
   constexpr int kTries = 10;
-  const FootprintChecker::Hits before = ctx.checker->SegmentCollisions(a, b);
+  // A progressive repair moves the knot it placed last time (if the path still has it), so the
+  // two segments that matter are that knot's; otherwise a new knot splits the blocked segment.
+  const int moved = progressive ? FindKnot(path, m.anchor + m.distance_m * m.direction, 1e-6) : -1;
+  const Vec2 from = moved >= 0 ? path.knots[moved - 1] : a;
+  const Vec2 to = moved >= 0 ? path.knots[moved + 1] : b;
+  const FootprintChecker::Hits before =
+      moved >= 0 ? Sum(ctx.checker->SegmentCollisions(from, path.knots[moved]),
+                       ctx.checker->SegmentCollisions(path.knots[moved], to))
+                 : ctx.checker->SegmentCollisions(a, b);
   long best_score = static_cast<long>(before.runs) * 100000 + before.cells;
   Vec2 best_q = Vec2::Zero();
   Vec2 best_dir = Vec2::Zero();
   double best_dist = -1.0;
+  Vec2 fallback_q = Vec2::Zero();
+  Vec2 fallback_dir = Vec2::Zero();
+  double fallback_dist = -1.0;
   for (int k = 0; k < n_sides && best_score > 0; ++k) {
     double dist = start_m;
     for (int t = 0; t < kTries; ++t, dist *= 1.5) {
       const Vec2 q = anchor + dist * sides[k];
       if (q != ctx.Clamp(q)) break;
       if (ctx.map->ClearanceLowerBound(q) < need) continue;
-      const FootprintChecker::Hits h1 = ctx.checker->SegmentCollisions(a, q);
+      const FootprintChecker::Hits h1 = ctx.checker->SegmentCollisions(from, q);
       const long score1 = static_cast<long>(h1.runs) * 100000 + h1.cells;
-      if (score1 >= best_score && !(progressive && h1.runs == 0)) continue;  // cannot win
-      const FootprintChecker::Hits h2 = ctx.checker->SegmentCollisions(q, b);
+      if (score1 >= best_score && !(progressive && h1.runs == 0 && fallback_dist < 0)) {
+        continue;  // cannot win
+      }
+      const FootprintChecker::Hits h2 = ctx.checker->SegmentCollisions(q, to);
       const long score = static_cast<long>(h1.runs + h2.runs) * 100000 + h1.cells + h2.cells;
-      // In progressive mode the first spot that clears the way from a is taken: further out
-      // than last time, even when the far side is still blocked.
-      if (score < best_score || (progressive && h1.runs == 0 && best_dist < 0)) {
+      if (score < best_score) {
         best_score = score;
         best_q = q;
         best_dir = sides[k];
         best_dist = dist;
         if (score == 0) break;
+      } else if (progressive && h1.runs == 0 && fallback_dist < 0) {
+        // No full detour yet: the first spot that clears the way from a still moves the knot
+        // further out than last time (one step of the spiral).
+        fallback_q = q;
+        fallback_dir = sides[k];
+        fallback_dist = dist;
       }
     }
   }
+  if (best_dist < 0 && fallback_dist >= 0) {
+    best_q = fallback_q;
+    best_dir = fallback_dir;
+    best_dist = fallback_dist;
+  }
   if (best_dist < 0) return false;
-  const int j = progressive ? FindKnot(path, m.anchor + m.distance_m * m.direction, 1e-6) : -1;
-  if (j >= 0) {
-    path.knots[j] = best_q;
+  if (moved >= 0) {
+    path.knots[moved] = best_q;
   } else if (!InsertAt(path, seg + 1, best_q, s.max_knots)) {
     // Full path: move the nearer interior end of the segment instead.
     const int e = seg + 1 < path.size - 1 ? seg + 1 : seg;

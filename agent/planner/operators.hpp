@@ -56,9 +56,13 @@ bool SmoothCorner(Path& path, const OperatorContext& ctx);
 // Repairs the first collision of an evaluated path: the knot at a blocked segment's first blocked
 // cell (new, or the one a previous repair placed) is pushed sideways off the obstacle until its
 // turn is clear in the current belief; a blocked interior turn pushes its knot uphill in
-// clearance. Progressive modification: a collision within repair_memory_radius_m of the
-// remembered anchor is pushed the same way, at least repair_growth times further than before, so
-// that the path spirals off an obstacle that is revealed bit by bit.
+// clearance. Candidates: from the collision point, sideways (both sides, and tilted 35 degrees
+// towards either end of the segment) at geometrically growing distances; the one whose two new
+// segments cross the fewest obstacles (then the least deep) wins. Progressive modification: a
+// collision within repair_memory_radius_m of the remembered anchor moves the remembered knot from
+// the same anchor, on the same side (the remembered direction or it tilted +-35 degrees), at least
+// repair_growth times further than before, so that the path spirals off an obstacle that is
+// revealed bit by bit.
 bool RepairCollision(Path& path, const OperatorContext& ctx);
 // One-point crossover: child = a's knots before a random cut + b's knots from a random cut on.
 bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx);

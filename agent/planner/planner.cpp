@@ -239,6 +239,11 @@ void Planner::Cycle() {
   credit_[k] = decay * credit_[k] + (1.0 - decay) * (improved ? 1.0 : 0.0);
   if (!applied) return;
   if (improved) ++stats_.op_improvements[k];
+  if (op == Op::kRepair && child_.repair.attempts > 1 &&
+      child_.repair.attempts > population_[parent].repair.attempts) {
+    ++stats_.progressive_repairs;
+    stats_.progressive_improvements += improved;
+  }
   // A copy of a path already held would only crowd out diversity.
   for (const Path& p : population_) {
     if (p.cost == child_.cost && p.size == child_.size && p.collides == child_.collides) {

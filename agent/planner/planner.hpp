@@ -40,6 +40,8 @@ struct PlannerStats {
   std::uint64_t jerky_switches = 0;       // of those, first heading changed > switch_heading_rad
   std::uint64_t switches_held_back = 0;   // better paths not taken because of the hysteresis
   double last_switch_heading_change_rad = 0.0;  // first-segment heading change at the last switch
+  std::uint64_t progressive_repairs = 0;        // repairs that pushed a remembered knot further
+  std::uint64_t progressive_improvements = 0;   // of those, children better than their parent
   std::array<std::uint64_t, kOpCount> op_uses{};
   std::array<std::uint64_t, kOpCount> op_improvements{};  // child better than its parent
   std::array<double, kOpCount> op_probability{};
