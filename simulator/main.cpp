@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <iostream>
+#include <memory>
 #include <random>
 #include <sstream>
 
@@ -17,6 +18,7 @@
 #include "simulator/lcm_bridge.hpp"
 #include "simulator/lockstep_clock.hpp"
 #include "simulator/realtime_clock.hpp"
+#include "simulator/truth_csv.hpp"
 
 #ifndef PE_GIT_COMMIT
 #define PE_GIT_COMMIT "unknown"
@@ -38,6 +40,7 @@ struct Options {
   double startup_timeout_s = 30.0;
   double watchdog_s = 0.25;
   pe::sim::FaultOptions faults;
+  std::string truth_out;
   bool quiet = false;
 };
 
@@ -85,8 +88,13 @@ int Run(const Options& opt, int stop_fd) {
   std::vector<std::string> ids;
   for (const pe::RobotSpec& r : scenario.robots) ids.push_back(r.id);
   pe::sim::LcmBridge bridge(opt.lcm_url, ids, stop_fd);
+  std::unique_ptr<pe::sim::TruthCsvBus> csv;
+  if (!opt.truth_out.empty()) {
+    csv = std::make_unique<pe::sim::TruthCsvBus>(bridge, scenario, opt.truth_out);
+  }
+  pe::sim::Bus& bus = csv ? static_cast<pe::sim::Bus&>(*csv) : bridge;
   pe::sim::Simulation sim(scenario, map.grid, nonce);
-  pe::sim::Link link(bridge, nonce, opt.faults, scenario.seed);
+  pe::sim::Link link(bus, nonce, opt.faults, scenario.seed);
 
   pe::provenance_t prov;
   prov.nonce = nonce;
@@ -182,6 +190,8 @@ int main(int argc, char** argv) {
   app.add_option("--test-duplicate-frames", opt.faults.duplicate_frames_p,
                  "TEST OPTION: send this share of sensor frames twice")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--truth-out", opt.truth_out,
+                 "also write the ground-truth paths to this CSV file (tick,t_s,<ID>_x_m,...)");
   app.add_flag("--quiet", opt.quiet, "no start-up line on stderr");
   try {
     app.parse(argc, argv);

@@ -259,7 +259,8 @@ TEST(Lockstep, SilentRobotAbortsTheEpisodeNamingIt) {
 TEST(Lockstep, StartupHandshakeWaitsForLateAgents) {
   const std::string url = pe::test::UniqueLcmUrl();
   Counter frames(url, "SENSORS_E1");
-  Process sim(SimArgs(Scenario(1.0), url, {"--mode", "lockstep"}));
+  const std::string csv = pe::test::TempDir() + "/truth.csv";
+  Process sim(SimArgs(Scenario(1.0), url, {"--mode", "lockstep", "--truth-out", csv}));
   ASSERT_TRUE(frames.WaitFor(3));  // tick 0 is being repeated: nobody answers yet
   FakeAgent p(url, "P1");
   FakeAgent e(url, "E1");
@@ -269,6 +270,14 @@ TEST(Lockstep, StartupHandshakeWaitsForLateAgents) {
   const std::string json = sim.LastStdoutLine();
   EXPECT_EQ(Field(json, "ticks"), "20");
   EXPECT_GT(std::stoll(Field(json, "frames_resent")), 0) << json;
+  // --truth-out: a header, the starts, then one row per tick.
+  std::ifstream in(csv);
+  std::string line;
+  std::vector<std::string> lines;
+  while (std::getline(in, line)) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 22u);
+  EXPECT_EQ(lines[0].rfind("tick,t_s,P1_x_m,P1_y_m,P1_theta_rad,E1_x_m,E1_y_m", 0), 0u);
+  EXPECT_EQ(lines[21].rfind("19,1,", 0), 0u) << lines[21];
 }
 
 TEST(Lockstep, SigtermEndsTheEpisodeAsInterrupted) {
