@@ -24,11 +24,15 @@ const char* OpName(Op op) {
       return "repair";
     case Op::kCrossover:
       return "crossover";
+    case Op::kFresh:
+      return "fresh";
   }
   return "?";
 }
 
 namespace {
+
+constexpr int kRepairPasses = 3;
 
 int UniformInt(std::mt19937_64& rng, int lo, int hi) {
   return std::uniform_int_distribution<int>(lo, hi)(rng);
@@ -256,10 +260,65 @@ bool SmoothCorner(Path& path, const OperatorContext& ctx) {
   return true;
 }
 
+namespace {
+
+// Repairs the first blocked segments of a path in up to kRepairPasses passes (checked directly,
+// not from the evaluation). The memory of the first repair is kept.
+void RepairPasses(Path& path, const OperatorContext& ctx, int passes) {
+  const RepairMemory memory = path.repair;
+  bool first = true;
+  for (int pass = 0; pass < passes; ++pass) {
+    int seg = -1;
+    for (int i = 0; i + 1 < path.size && seg < 0; ++i) {
+      if (!ctx.checker->SegmentFree(path.knots[i], path.knots[i + 1])) seg = i;
+    }
+    if (seg < 0) break;
+    if (!first) path.repair = {};
+    if (!RepairSegment(path, seg, ctx)) break;
+    if (first) {
+      first = false;
+      continue;
+    }
+    path.repair = memory;
+  }
+  if (!first && memory.active) path.repair = memory;
+}
+
+}  // namespace
+
 bool RepairCollision(Path& path, const OperatorContext& ctx) {
   if (!path.collides) return false;
-  if (path.first_blocked_segment >= 0) return RepairSegment(path, path.first_blocked_segment, ctx);
-  return RepairTurn(path, path.first_blocked_turn, ctx);
+  if (path.first_blocked_segment < 0) return RepairTurn(path, path.first_blocked_turn, ctx);
+  if (!RepairSegment(path, path.first_blocked_segment, ctx)) return false;
+  // Further passes on the segments that still collide, so one repair can route round several
+  // obstacles in a row (the memory stays with the first).
+  const RepairMemory memory = path.repair;
+  RepairPasses(path, ctx, kRepairPasses - 1);
+  path.repair = memory;
+  return true;
+}
+
+bool FreshPath(Path& path, const OperatorContext& ctx) {
+  const Vec2 s = path.start(), g = path.goal();
+  const Vec2 d = g - s;
+  const int n = std::min(UniformInt(*ctx.rng, 1, 3), ctx.settings->max_knots - 2);
+  if (n < 1) return false;
+  std::array<std::pair<double, Vec2>, kMaxKnots> knots;
+  std::uniform_real_distribution<double> ux(ctx.lo.x(), ctx.hi.x()), uy(ctx.lo.y(), ctx.hi.y());
+  for (int i = 0; i < n; ++i) {
+    // Insertion sort by progress along start -> goal.
+    const Vec2 q(ux(*ctx.rng), uy(*ctx.rng));
+    const double t = (q - s).dot(d);
+    int j = i;
+    for (; j > 0 && knots[j - 1].first > t; --j) knots[j] = knots[j - 1];
+    knots[j] = {t, q};
+  }
+  path.size = 1;
+  for (int i = 0; i < n; ++i) path.knots[path.size++] = knots[i].second;
+  path.knots[path.size++] = g;
+  path.repair = {};
+  RepairPasses(path, ctx, kRepairPasses + 1);
+  return true;
 }
 
 bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx) {

@@ -23,8 +23,9 @@ enum class Op : int {
   kSmooth,
   kRepair,
   kCrossover,
+  kFresh,
 };
-inline constexpr int kOpCount = 8;
+inline constexpr int kOpCount = 9;
 const char* OpName(Op op);
 
 struct OperatorContext {
@@ -64,6 +65,9 @@ bool SmoothCorner(Path& path, const OperatorContext& ctx);
 // repair_growth times further than before, so that the path spirals off an obstacle that is
 // revealed bit by bit.
 bool RepairCollision(Path& path, const OperatorContext& ctx);
+// Diversity: replaces the interior by 1..3 knots drawn uniformly over the map (in order along the
+// start-goal line), then repairs it as RepairCollision would (several passes).
+bool FreshPath(Path& path, const OperatorContext& ctx);
 // One-point crossover: child = a's knots before a random cut + b's knots from a random cut on.
 bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx);
 

@@ -196,8 +196,12 @@ int Planner::Worst() const {
 
 void Planner::Cycle() {
   ++stats_.cycles;
-  const Op op = PickOp();
   const int parent = Tournament();
+  // A colliding parent is repaired half of the time whatever the credits say (EP/N repairs
+  // infeasible paths first).
+  const bool force_repair =
+      population_[parent].collides && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < 0.5;
+  const Op op = force_repair ? Op::kRepair : PickOp();
   child_ = population_[parent];
   bool applied = false;
   switch (op) {
@@ -221,6 +225,9 @@ void Planner::Cycle() {
       break;
     case Op::kRepair:
       applied = RepairCollision(child_, ctx_);
+      break;
+    case Op::kFresh:
+      applied = FreshPath(child_, ctx_);
       break;
     case Op::kCrossover: {
       const int other = Tournament();

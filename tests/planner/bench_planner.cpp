@@ -1,10 +1,12 @@
-// Planning cycles per second for a population of 16 on a 600x600 grid (1 inch cells) that holds
-// an arena-like obstacle field (seeded rectangles, about a fifth of the cells occupied).
+// Planning cycles per second for a population of 16 on the 600x600 arena (maps/arena.yaml, 1 inch
+// cells) with a belief map that holds all of the arena's obstacles, from the evader's start to
+// its goal; and, for comparison, on a seeded random rectangle field of similar size.
 //   bench_planner [--benchmark_...]   counter: cycles_per_second
 #include <benchmark/benchmark.h>
 
 #include "agent/planner/obstacle_field.hpp"
 #include "agent/planner/planner.hpp"
+#include "common/map_io.hpp"
 
 namespace {
 
@@ -14,7 +16,9 @@ using pe::planner::PlannerSettings;
 
 constexpr double kIn = pe::kMetresPerInch;
 
-pe::OccupancyGrid BenchMap() {
+pe::OccupancyGrid ArenaMap() { return pe::LoadMap(PE_SOURCE_DIR "/maps/arena.yaml").grid; }
+
+pe::OccupancyGrid RandomMap() {
   pe::planner::ObstacleFieldSpec spec;
   spec.keep_clear = {Vec2(36 * kIn, 36 * kIn), Vec2(564 * kIn, 36 * kIn),
                      Vec2(36 * kIn, 564 * kIn)};
@@ -28,13 +32,14 @@ double OccupiedFraction(const pe::OccupancyGrid& g) {
 }
 
 // Steady planning against a fixed belief (the planner's inner loop).
+template <pe::OccupancyGrid (*MakeMap)()>
 void BM_PlanningCycles(benchmark::State& state) {
-  const pe::OccupancyGrid belief = BenchMap();
+  const pe::OccupancyGrid belief = MakeMap();
   PlannerSettings settings;
   settings.population = static_cast<int>(state.range(0));
   Planner planner(settings, pe::TriangleShape{}, 1);
-  planner.SetStart({564 * kIn, 36 * kIn, 2.0});
-  planner.SetGoal(Vec2(36 * kIn, 564 * kIn));
+  planner.SetStart({14.24, 1.0, pe::kPi / 2});  // the arena's evader start and goal
+  planner.SetGoal(Vec2(1.0, 14.24));
   planner.RunCycles(belief, 1000);  // past the random start
   constexpr int kCycles = 25;       // one lockstep tick's budget
   for (auto _ : state) {
@@ -49,12 +54,15 @@ void BM_PlanningCycles(benchmark::State& state) {
   state.counters["best_feasible"] = planner.BestFeasible();
   state.counters["best_length_in"] = planner.Best().length_m / kIn;
 }
-BENCHMARK(BM_PlanningCycles)->Arg(16)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanningCycles<ArenaMap>)->Name("BM_PlanningCycles/arena")->Arg(16)->Unit(
+    benchmark::kMicrosecond);
+BENCHMARK(BM_PlanningCycles<RandomMap>)->Name("BM_PlanningCycles/random7")->Arg(16)->Unit(
+    benchmark::kMicrosecond);
 
 // A whole tick as the firmware runs it: a few new occupied cells, the start moves along the best
 // path, then 25 cycles. Includes re-evaluating the population after each map change.
 void BM_PlanningTicks(benchmark::State& state) {
-  const pe::OccupancyGrid truth = BenchMap();
+  const pe::OccupancyGrid truth = ArenaMap();
   pe::OccupancyGrid belief(truth.width(), truth.height(), truth.resolution_m(), truth.origin());
   std::vector<pe::CellIndex> occupied;
   for (int iy = 0; iy < truth.height(); ++iy) {
@@ -69,9 +77,9 @@ void BM_PlanningTicks(benchmark::State& state) {
   for (std::size_t i = 0; i < next; ++i) belief.Set(occupied[i], pe::Cell::kOccupied);
   PlannerSettings settings;
   Planner planner(settings, pe::TriangleShape{}, 1);
-  pe::Pose2 pose{564 * kIn, 36 * kIn, 2.0};
+  pe::Pose2 pose{14.24, 1.0, pe::kPi / 2};
   planner.SetStart(pose);
-  planner.SetGoal(Vec2(36 * kIn, 564 * kIn));
+  planner.SetGoal(Vec2(1.0, 14.24));
   planner.RunCycles(belief, 1000);
   constexpr int kCycles = 25;
   constexpr int kCellsPerTick = 8;
