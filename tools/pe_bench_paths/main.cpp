@@ -141,16 +141,18 @@ int main(int argc, char** argv) {
                     r.ours_feasible ? 1 : 0, cycles);
       }
     }
+    // Worst over the runs that ended feasible; a run that ended infeasible fails the target on its
+    // own and is counted apart.
     double worst = 0.0, sum_ratio = 0.0, sum_plan_s = 0.0;
     int infeasible = 0;
     for (const Row& r : rows) {
-      // An infeasible result is a failure: it counts as infinitely far from the optimum.
-      worst = std::max(worst, r.ours_feasible ? 100.0 * (r.ours_m / r.optimal_m - 1.0) : 1e9);
+      if (r.ours_feasible) worst = std::max(worst, 100.0 * (r.ours_m / r.optimal_m - 1.0));
       sum_ratio += r.ours_m / r.astar_m;
       sum_plan_s += r.plan_s;
       infeasible += !r.ours_feasible;
     }
     const double mean_ratio = rows.empty() ? 0.0 : sum_ratio / rows.size();
+    const bool target_met = !rows.empty() && infeasible == 0 && worst <= 3.0 && mean_ratio < 1.0;
     std::printf(
         "# budget %d cycles, population %d, planner seed %llu; reference inflation: band "
         "%.2f in; %d runs, %d infeasible, %d unreachable; mean planning time %.3f s\n",
@@ -163,11 +165,13 @@ int main(int argc, char** argv) {
     }
     std::printf(
         "{\"worst_over_optimal_pct\": %.3f, \"mean_ours_over_astar\": %.4f, \"runs\": %d, "
-        "\"infeasible\": %d, \"unreachable\": %d, \"maps\": [%s], \"pairs\": "
+        "\"infeasible\": %d, \"unreachable\": %d, \"target_met\": %s, \"maps\": [%s], \"pairs\": "
         "[\"evader\",\"pursuer\",\"diagonal\"], \"budget_cycles\": %d, \"population\": %d, "
-        "\"seed\": %llu}\n",
+        "\"seed\": %llu, \"inflation_in\": %.3f, \"reference\": \"visibility graph over convex "
+        "corner cells\"}\n",
         worst, mean_ratio, static_cast<int>(rows.size()), infeasible, unreachable,
-        maps_json.str().c_str(), cycles, population, static_cast<unsigned long long>(seed));
+        target_met ? "true" : "false", maps_json.str().c_str(), cycles, population,
+        static_cast<unsigned long long>(seed), BandInches(robot, settings));
     return 0;
   } catch (const pe::InputError& e) {
     std::cerr << "pe_bench_paths: " << e.what() << "\n";
