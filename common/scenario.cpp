@@ -1,9 +1,9 @@
 #include "common/scenario.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -61,8 +61,11 @@ RobotSpec ReadRobot(const YamlView& r, std::set<std::string>& ids) {
   RobotSpec spec;
   if (!r.IsMap()) r.Fail("", "expected a mapping");
   spec.id = r.String("id");
-  static const std::regex kIdPattern("^[A-Z0-9]{1,16}$");
-  if (!std::regex_match(spec.id, kIdPattern)) {
+  const bool id_ok = !spec.id.empty() && spec.id.size() <= 16 &&
+                     std::all_of(spec.id.begin(), spec.id.end(), [](char c) {
+                       return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+                     });
+  if (!id_ok) {
     r.Fail("id", "'" + spec.id + "' must be 1..16 upper-case letters or digits");
   }
   if (!ids.insert(spec.id).second) r.Fail("id", "duplicate robot id '" + spec.id + "'");
