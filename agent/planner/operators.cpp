@@ -120,7 +120,7 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
   // new segments cross the fewest obstacles (then the least deep), and a fully free detour ends
   // the search at once.
   const double need = ctx.checker->radii().outer_m;
-  constexpr int kTries = 10;
+  constexpr int kTries = 14;  // 0.1 m * 1.5^13 = 19 m: the whole map
   // A progressive repair moves the knot it placed last time (if the path still has it), so the
   // two segments that matter are that knot's; otherwise a new knot splits the blocked segment.
   const int moved = progressive ? FindKnot(path, m.anchor + m.distance_m * m.direction, 1e-6) : -1;
