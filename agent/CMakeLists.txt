@@ -29,10 +29,20 @@ add_library(pe_agent_core STATIC
 target_include_directories(pe_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pe_agent_core PUBLIC pe_common)
 
+# pe_agent_parts: the paper's agent plugged into the firmware (behaviour adapters, planner task,
+# end-of-run summary). Needs the algorithm libraries.
+add_library(pe_agent_parts STATIC
+  parts.cpp
+  summary.cpp
+  adapters/behaviour_adapters.cpp
+  tasks/planner_task.cpp)
+target_link_libraries(pe_agent_parts PUBLIC pe_agent_core pe_planner pe_behaviour
+  PRIVATE nlohmann_json::nlohmann_json)
+
 # The LCM driver: the hardware boundary.
 add_library(pe_agent_lcm STATIC drivers/lcm_driver.cpp)
 target_link_libraries(pe_agent_lcm PUBLIC pe_agent_core PRIVATE pe_lcmtypes)
 
 add_executable(pe_agent main.cpp)
-target_link_libraries(pe_agent PRIVATE pe_agent_lcm CLI11::CLI11)
+target_link_libraries(pe_agent PRIVATE pe_agent_lcm pe_agent_parts CLI11::CLI11)
 install(TARGETS pe_agent RUNTIME DESTINATION bin)

@@ -18,6 +18,8 @@ struct BehaviourInput {
   const std::vector<Sighting>& sightings;  // history, oldest first
   bool sees_other = false;                 // in sight in this frame
   bool stuck = false;                      // no progress while trying to move
+  bool target_reached = false;             // the planner: within arrival radius of the goal
+  bool target_unreachable = false;         // the planner: no feasible path to the goal
 };
 
 class Behaviour {

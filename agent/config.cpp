@@ -97,9 +97,22 @@ AgentConfig FromView(const YamlView& root) {
   c.seed = ReadSeed(root, c.seed);
   if (root.Has("planner")) {
     const YamlView p = root.Child("planner");
-    c.planner.population = p.Int("population", 1, 4096, c.planner.population);
+    c.planner.population = p.Int("population", 2, 256, c.planner.population);
     c.planner.cycles_per_tick = p.Int("cycles_per_tick", 0, 1000000, c.planner.cycles_per_tick);
     c.planner.time_budget_ms = p.Double("time_budget_ms", 0.0, 1000.0, c.planner.time_budget_ms);
+    if (p.Has("budget")) {
+      const std::string b = p.String("budget");
+      if (b == "cycles") {
+        c.planner.budget = PlannerBudget::kCycles;
+      } else if (b == "time") {
+        c.planner.budget = PlannerBudget::kTime;
+      } else {
+        p.Fail("budget", "expected 'cycles' or 'time', got '" + b + "'");
+      }
+    }
+    c.planner.flee_weight = p.Double("flee_weight", 0.0, 100.0, c.planner.flee_weight);
+    c.planner.unreachable_after_s =
+        p.Double("unreachable_after_s", kTiny, 600.0, c.planner.unreachable_after_s);
   }
   if (root.Has("control")) {
     const YamlView k = root.Child("control");
@@ -109,6 +122,28 @@ AgentConfig FromView(const YamlView& root) {
         k.Double("stuck_distance_m", 0.0, 100.0, c.control.stuck_distance_m);
     c.control.random_walk_s = k.Double("random_walk_s", kTiny, 600.0, c.control.random_walk_s);
     c.control.circle_radius_m = k.Double("circle_radius_m", 0.2, 100.0, c.control.circle_radius_m);
+    c.control.turn_accel_rps2 = k.Double("turn_accel_rps2", kTiny, 1e4, c.control.turn_accel_rps2);
+  }
+  if (root.Has("behaviour")) {
+    const YamlView b = root.Child("behaviour");
+    BehaviourConfig& r = c.behaviour;
+    r.prediction = b.Bool("prediction", r.prediction);
+    r.smart_seeding = b.Bool("smart_seeding", r.smart_seeding);
+    r.flee = b.Bool("flee", r.flee);
+    r.explore_seeds = b.Int("explore_seeds", 1, 4096, r.explore_seeds);
+    r.seed_rays = b.Int("seed_rays", 4, 3600, r.seed_rays);
+    r.seed_range_m = b.Double("seed_range_m", kTiny, 100.0, r.seed_range_m);
+    r.smart_seeds = b.Int("smart_seeds", 1, 4096, r.smart_seeds);
+    r.smart_radius_m = b.Double("smart_radius_m", kTiny, 10.0, r.smart_radius_m);
+    r.track_window_s = b.Double("track_window_s", kTiny, 30.0, r.track_window_s);
+    r.prediction_min_time_s =
+        b.Double("prediction_min_time_s", kTiny, 10.0, r.prediction_min_time_s);
+    r.rechoose_hz = b.Double("rechoose_hz", kTiny, 20.0, r.rechoose_hz);
+    r.sight_lost_s = b.Double("sight_lost_s", 0.0, 5.0, r.sight_lost_s);
+    r.smart_seeding_timeout_s =
+        b.Double("smart_seeding_timeout_s", kTiny, 120.0, r.smart_seeding_timeout_s);
+    r.resume_after_s = b.Double("resume_after_s", kTiny, 120.0, r.resume_after_s);
+    r.evade_radius_m = b.Double("evade_radius_m", 0.0, 100.0, r.evade_radius_m);
   }
   if (root.Has("watchdog")) {
     const YamlView d = root.Child("watchdog");
@@ -124,6 +159,10 @@ AgentConfig FromView(const YamlView& root) {
 }  // namespace
 
 std::string RoleName(Role role) { return role == Role::kPursuer ? "pursuer" : "evader"; }
+
+std::string BudgetName(PlannerBudget budget) {
+  return budget == PlannerBudget::kCycles ? "cycles" : "time";
+}
 
 Role ParseRole(const std::string& name, const std::string& where) {
   if (name == "pursuer") return Role::kPursuer;
@@ -203,6 +242,9 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "population" << YAML::Value << c.planner.population;
   out << YAML::Key << "cycles_per_tick" << YAML::Value << c.planner.cycles_per_tick;
   out << YAML::Key << "time_budget_ms" << YAML::Value << c.planner.time_budget_ms;
+  out << YAML::Key << "budget" << YAML::Value << BudgetName(c.planner.budget);
+  out << YAML::Key << "flee_weight" << YAML::Value << c.planner.flee_weight;
+  out << YAML::Key << "unreachable_after_s" << YAML::Value << c.planner.unreachable_after_s;
   out << YAML::EndMap;
 
   out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;
@@ -211,6 +253,26 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "stuck_distance_m" << YAML::Value << c.control.stuck_distance_m;
   out << YAML::Key << "random_walk_s" << YAML::Value << c.control.random_walk_s;
   out << YAML::Key << "circle_radius_m" << YAML::Value << c.control.circle_radius_m;
+  out << YAML::Key << "turn_accel_rps2" << YAML::Value << c.control.turn_accel_rps2;
+  out << YAML::EndMap;
+
+  const BehaviourConfig& b = c.behaviour;
+  out << YAML::Key << "behaviour" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "prediction" << YAML::Value << b.prediction;
+  out << YAML::Key << "smart_seeding" << YAML::Value << b.smart_seeding;
+  out << YAML::Key << "flee" << YAML::Value << b.flee;
+  out << YAML::Key << "explore_seeds" << YAML::Value << b.explore_seeds;
+  out << YAML::Key << "seed_rays" << YAML::Value << b.seed_rays;
+  out << YAML::Key << "seed_range_m" << YAML::Value << b.seed_range_m;
+  out << YAML::Key << "smart_seeds" << YAML::Value << b.smart_seeds;
+  out << YAML::Key << "smart_radius_m" << YAML::Value << b.smart_radius_m;
+  out << YAML::Key << "track_window_s" << YAML::Value << b.track_window_s;
+  out << YAML::Key << "prediction_min_time_s" << YAML::Value << b.prediction_min_time_s;
+  out << YAML::Key << "rechoose_hz" << YAML::Value << b.rechoose_hz;
+  out << YAML::Key << "sight_lost_s" << YAML::Value << b.sight_lost_s;
+  out << YAML::Key << "smart_seeding_timeout_s" << YAML::Value << b.smart_seeding_timeout_s;
+  out << YAML::Key << "resume_after_s" << YAML::Value << b.resume_after_s;
+  out << YAML::Key << "evade_radius_m" << YAML::Value << b.evade_radius_m;
   out << YAML::EndMap;
 
   out << YAML::Key << "watchdog" << YAML::Value << YAML::BeginMap;

@@ -28,14 +28,41 @@
 //     tick_hz: 20, sensing_hz: 20, mapping_hz: 20, behaviour_hz: 20, planner_hz: 20,
 //     motor_hz: 20, telemetry_hz: 5, belief_hz: 1
 //   seed: 1                          unsigned 64-bit
-//   planner: {population: 16, cycles_per_tick: 25, time_budget_ms: 5}   [1, 4096], [0, 1e6],
-//                                                                       [0, 1000]
+//   planner:
+//     population: 16                 paths kept, [2, 256]
+//     cycles_per_tick: 25            planning cycles per planner run (budget: cycles), [0, 1e6]
+//     time_budget_ms: 5              wall time per planner run (budget: time), [0, 1000]
+//     budget: cycles | time          cycles: deterministic (lockstep); time: real-time runs only
+//     flee_weight: 2.0               flee: F gets -flee_weight x (apex arc at the first knots)
+//                                    [m per m of arc], [0, 100] (DESIGN.md section 10)
+//     unreachable_after_s: 3         best path colliding this long: goal unreachable, (0, 600]
 //   control:
 //     lookahead_m: 0.6096            pure-pursuit carrot distance [m], (0, 10]
 //     stuck_window_s: 3              stuck: moved less than stuck_distance_m in this window
 //     stuck_distance_m: 0.4572       (default: one robot length)
 //     random_walk_s: 3               how long a stuck robot walks at random, (0, 600]
 //     circle_radius_m: 1.0           turn radius of --policy circle [m], [0.2, 100]
+//     turn_accel_rps2: 40            path following: largest change of commanded turn rate per
+//                                    second [rad/s^2], (0, 1e4] (2 rad/s per tick at 20 Hz; keeps
+//                                    a switch of best path from jerking the robot)
+//   behaviour:                       the paper's behaviour layers (agent/behaviour/)
+//     prediction: true               pursuer: Algorithm 4 (false: pursue the last sighting)
+//     smart_seeding: true            pursuer: seeds round the last sighting (false: explore)
+//     flee: true                     evader: flee mode (false: straight to evade when seen)
+//     explore_seeds: 256             Algorithm 3 seeds per choice (explore, evade), [1, 4096]
+//     seed_rays: 180                 rays per seed, [4, 3600]
+//     seed_range_m: 6.096            ray length cap [m] (vision range), (0, 100]
+//     smart_seeds: 64                smart seeding: seeds per choice, [1, 4096]
+//     smart_radius_m: 1.524          smart seeding: seeds within this of the last sighting [m],
+//                                    (0, 10]
+//     track_window_s: 2              prediction: track window delta t [s], (0, 30]
+//     prediction_min_time_s: 1       d_prediction_min = perceived speed x this [s], (0, 10]
+//     rechoose_hz: 2                 at most this many seed choices per second, (0, 20]
+//     sight_lost_s: 0.25             out of sight this long: sight is lost [s], [0, 5]
+//     smart_seeding_timeout_s: 10    smart seeding gives up after this [s], (0, 120]
+//     resume_after_s: 5              evader: unseen this long: back to the goal [s], (0, 120]
+//     evade_radius_m: 0              evader: hiding points within this [m], 0 = anywhere, [0, 100]
+//   (the behaviours' random walk lasts control.random_walk_s)
 //   watchdog:
 //     frame_timeout_s: 0.5           no frames this long: command zero, (0, 600]
 //     exit_after_silence_s: 10       no frames this long after the first: exit, (0, 86400]
@@ -51,8 +78,10 @@
 namespace pe::agent {
 
 enum class Role { kPursuer, kEvader };
+enum class PlannerBudget { kCycles, kTime };
 
 std::string RoleName(Role role);
+std::string BudgetName(PlannerBudget budget);
 // Throws InputError naming `where` for anything but "pursuer" or "evader".
 Role ParseRole(const std::string& name, const std::string& where);
 
@@ -96,6 +125,27 @@ struct PlannerConfig {
   int population = 16;
   int cycles_per_tick = 25;
   double time_budget_ms = 5.0;
+  PlannerBudget budget = PlannerBudget::kCycles;
+  double flee_weight = 2.0;
+  double unreachable_after_s = 3.0;
+};
+
+struct BehaviourConfig {
+  bool prediction = true;
+  bool smart_seeding = true;
+  bool flee = true;
+  int explore_seeds = 256;
+  int seed_rays = 180;
+  double seed_range_m = 240.0 * kMetresPerInch;
+  int smart_seeds = 64;
+  double smart_radius_m = 60.0 * kMetresPerInch;
+  double track_window_s = 2.0;
+  double prediction_min_time_s = 1.0;
+  double rechoose_hz = 2.0;
+  double sight_lost_s = 0.25;
+  double smart_seeding_timeout_s = 10.0;
+  double resume_after_s = 5.0;
+  double evade_radius_m = 0.0;
 };
 
 struct ControlConfig {
@@ -104,6 +154,7 @@ struct ControlConfig {
   double stuck_distance_m = 18.0 * kMetresPerInch;
   double random_walk_s = 3.0;
   double circle_radius_m = 1.0;  // --policy circle
+  double turn_accel_rps2 = 40.0;
 };
 
 struct WatchdogConfig {
@@ -128,6 +179,7 @@ struct AgentConfig {
   std::uint64_t seed = 1;
   PlannerConfig planner;
   ControlConfig control;
+  BehaviourConfig behaviour;
   WatchdogConfig watchdog;
 };
 

@@ -64,6 +64,8 @@ class Firmware {
   const AgentConfig& config() const { return config_; }
   const AgentState& state() const { return state_; }
   const TelemetryData& telemetry() const { return telemetry_; }
+  // Sensor time spent in each behaviour mode so far (Fig. 6).
+  const std::vector<std::pair<std::string, double>>& mode_times() const { return modes_.times(); }
   const FrameCounters& counters() const { return gate_.counters(); }
   const std::vector<TaskStatus>& task_status() const { return scheduler_.status(); }
   const std::optional<MotorCommand>& last_command() const { return last_command_; }

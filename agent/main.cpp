@@ -1,8 +1,10 @@
 // pe_agent: the robot firmware. Receives SENSORS_<id>, answers MOTOR_<id>.
 //   pe_agent --role pursuer|evader --id ID --config FILE [--policy parked|line|circle]
-//            [--lcm-url URL] [--quiet]
+//            [--lcm-url URL] [--summary-out FILE] [--quiet]
+// Without --policy the role's behaviour layer and the evolutionary planner drive the robot.
 // Bad flags or a bad configuration: a message naming it, exit 2. SIGINT/SIGTERM: zero command,
-// exit 0.
+// exit 0. --summary-out: at any exit after start-up (signal, watchdog, LCM failure) the run's
+// summary (agent/summary.hpp) is written atomically.
 
 #include <CLI/CLI.hpp>
 
@@ -14,7 +16,9 @@
 #include "agent/config.hpp"
 #include "agent/drivers/lcm_driver.hpp"
 #include "agent/firmware.hpp"
+#include "agent/parts.hpp"
 #include "agent/policies/policy.hpp"
+#include "agent/summary.hpp"
 #include "common/input_error.hpp"
 
 namespace {
@@ -42,6 +46,7 @@ int main(int argc, char** argv) {
   std::string config_file;
   std::string policy_name;
   std::string lcm_url;
+  std::string summary_out;
   bool quiet = false;
   app.add_option("--role", role_name, "pursuer or evader")->required();
   app.add_option("--id", id, "robot id (channel suffix)")->required();
@@ -49,6 +54,7 @@ int main(int argc, char** argv) {
   app.add_option("--policy", policy_name,
                  "scripted policy replacing the behaviour: parked, line, circle");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own)");
+  app.add_option("--summary-out", summary_out, "write the run's JSON summary here at exit");
   app.add_flag("--quiet", quiet, "no informational lines on stderr");
   try {
     app.parse(argc, argv);
@@ -71,9 +77,11 @@ int main(int argc, char** argv) {
                            config.robot_id);
     }
     InstallSignalHandlers();
-    Firmware firmware(config, policy);
+    Firmware firmware(config, policy, policy ? FirmwareParts{} : MakeFirmwareParts(config));
     LcmDriver driver(firmware, {lcm_url, quiet});
-    return driver.Run([] { return g_stop != 0; });
+    const int code = driver.Run([] { return g_stop != 0; });
+    if (!summary_out.empty()) WriteSummary(firmware, summary_out);
+    return code;
   } catch (const pe::InputError& e) {
     std::cerr << "pe_agent: " << e.what() << "\n";
     return pe::kExitBadInput;

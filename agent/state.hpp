@@ -35,6 +35,15 @@ struct BehaviourDecision {
   bool avoid_obstacles = true;
   std::optional<Vec2> prediction;  // the pursuer's predicted evader position, for telemetry
   std::string prediction_pattern;
+  // When the pursuer expects the evader at `prediction`: now + d_prediction / perceived speed.
+  double prediction_target_t_s = 0.0;
+};
+
+// One prediction the pursuer made (the summary's record, Fig. 5's crosses).
+struct PredictionRecord {
+  double t_s = 0.0;
+  double target_t_s = 0.0;
+  Vec2 point = Vec2::Zero();
 };
 
 // A path for motor control to follow (the PathSource seam): knots in world coordinates from
@@ -67,18 +76,30 @@ struct AgentState {
 
   // Mapping: the agent's own belief (unknown counts as free for planning and visibility).
   OccupancyGrid belief;
+  // Every cell mapping has marked occupied, in order (occupied is never cleared, so this is
+  // bounded by the grid); consumers keep their own cursor (the planner's incremental update).
+  std::vector<CellIndex> occupied_log;
 
   // Behaviour.
   BehaviourDecision behaviour;
   bool stuck = false;  // no progress while trying to move (StuckDetector)
+  // Every prediction made (at most one per behaviour run), for the summary; capped.
+  std::vector<PredictionRecord> predictions;
 
   // Planner (optional).
   std::optional<PlannedPath> path;
+  std::int64_t planner_cycles = 0;  // planning cycles run so far
+  // The planner's view of the behaviour's goal, read by the behaviour on its next run.
+  bool target_reached = false;      // within the arrival radius of the goal
+  bool target_unreachable = false;  // no feasible path to it for planner.unreachable_after_s
 
   // Motor control.
   WheelSpeeds wheels;
   double turn_rate_cmd_rps = 0.0;
   double max_turn_rate_jump_rps = 0.0;
+  // The same, counting only ticks where both commands came from following the path / goal (no
+  // Algorithm 2 override, random walk or policy): what a switch of best path can cause.
+  double max_path_turn_rate_jump_rps = 0.0;
   bool avoidance_active = false;
 
   // Outputs for the driver: set by the telemetry and belief tasks when a message is due.

@@ -35,7 +35,10 @@ BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
   const double unseen_s = last_seen_s_ < 0.0 ? 1e300 : in.now_s - last_seen_s_;
   switch (mode_) {
     case EvaderMode::kGoToGoal:
-      if (threat) mode_ = EvaderMode::kFlee;
+      if (threat) {
+        mode_ = settings_.flee ? EvaderMode::kFlee : EvaderMode::kEvade;
+        hide_.reset();
+      }
       break;
     case EvaderMode::kFlee:
       if (!in.other_seen && unseen_s >= settings_.sight_lost_s) {
@@ -44,8 +47,10 @@ BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
       }
       break;
     case EvaderMode::kEvade:
-      if (threat) {
+      if (threat && settings_.flee) {
         mode_ = EvaderMode::kFlee;
+      } else if (threat) {
+        // Flee is off: keep hiding; the unseen time restarts from this sighting.
       } else if (unseen_s >= settings_.resume_after_s) {
         mode_ = EvaderMode::kGoToGoal;
         hide_.reset();

@@ -37,6 +37,9 @@ struct EvaderSettings {
   double score_change = 0.1;    // (0, 1] relative score change that re-chooses the hiding point
   double random_walk_s = 2.0;   // (0, 30] length of a random walk
   std::uint64_t seed = 1;       // RNG seed (seed placement)
+  // Ablation switch (on in the paper). Off: the evader never flees; a threat sends it straight
+  // to evade (go_to_goal -> evade, evade stays evade while the threat lasts).
+  bool flee = true;
 };
 
 class EvaderBehaviour {

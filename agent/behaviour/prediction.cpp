@@ -308,6 +308,7 @@ std::optional<Prediction> PredictMotion(const SightingTrack& track, const Vec2& 
     return p;
   }
   const double d_evader = (observer - track.last().position).norm();
+  p.speed_mps = model.speed_mps;
   p.distance_m = PredictionDistance(d_evader, model.speed_mps, settings.min_time_s);
   p.point = model.PointAhead(p.distance_m);
   return p;

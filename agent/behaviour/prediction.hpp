@@ -118,6 +118,7 @@ struct Prediction {
   Vec2 point = Vec2::Zero();
   MotionPattern pattern = MotionPattern::kUnknown;
   double distance_m = 0.0;  // d_prediction used
+  double speed_mps = 0.0;   // perceived speed along the shape (0 when stationary)
 };
 
 // Algorithm 4, steps 5-6: the point d_prediction ahead along the classified shape, where

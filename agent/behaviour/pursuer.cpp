@@ -42,6 +42,10 @@ BehaviourOutput PursuerBehaviour::Step(const BehaviourInput& in) {
   if (in_sight) {
     mode_ = PursuerMode::kPursue;
     have_seed_ = false;
+    if (!settings_.use_prediction) {
+      goal_ = track_.last().position;
+      return finish();
+    }
     const std::optional<Prediction> p =
         PredictMotion(track_, in.pose.position(), settings_.prediction);
     if (p) goal_ = PursueGoal(*p, in.belief);
@@ -70,6 +74,7 @@ BehaviourOutput PursuerBehaviour::Output(std::optional<Prediction> prediction) c
 }
 
 void PursuerBehaviour::EnterSearch(PursuerMode mode, double now_s) {
+  if (mode == PursuerMode::kSmartSeeding && !settings_.smart_seeding) mode = PursuerMode::kExplore;
   mode_ = mode;
   mode_since_s_ = now_s;
   have_seed_ = false;
@@ -139,6 +144,7 @@ double PursuerBehaviour::Rescore(const Vec2& target) const {
 }
 
 std::vector<Vec2> PursuerBehaviour::PredictedPoints(double now_s) const {
+  if (!settings_.use_prediction) return {};
   const MotionModel model = ClassifyTrack(track_, settings_.prediction);
   if (model.pattern == MotionPattern::kUnknown || model.pattern == MotionPattern::kStationary) {
     return {};

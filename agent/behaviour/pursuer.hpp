@@ -37,6 +37,10 @@ struct PursuerSettings {
   double smart_seeding_timeout_s = 10.0;  // (0, 120] then explore
   double random_walk_s = 2.0;             // (0, 30] length of a random walk
   std::uint64_t seed = 1;                 // RNG seed (seed placement)
+  // Ablation switches (both on in the paper). use_prediction off: pursue the last sighting and
+  // seed without predicted points. smart_seeding off: explore (uniform seeds) once sight is lost.
+  bool use_prediction = true;
+  bool smart_seeding = true;
 };
 
 class PursuerBehaviour {

@@ -4,7 +4,8 @@
 
 namespace pe::agent {
 
-void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid) {
+void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid,
+                   std::vector<CellIndex>* newly_occupied) {
   const Vec2 origin = frame.pose.position();
   // The end cell is the one holding the point just past the reported distance: the simulator
   // reports where the ray enters the obstacle's cell, and float distances are good to ~1e-5 cell.
@@ -31,6 +32,7 @@ void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid) {
     if (closed || !have_prev) continue;
     switch (r.hit) {
       case RayHit::kObstacle:
+        if (newly_occupied && grid.At(prev) != Cell::kOccupied) newly_occupied->push_back(prev);
         grid.Set(prev, Cell::kOccupied);
         break;
       case RayHit::kNothing:

@@ -11,13 +11,16 @@
 
 namespace pe::agent {
 
-// Marks one frame's rays into `grid`.
-void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid);
+// Marks one frame's rays into `grid`; appends the cells that became occupied to newly_occupied.
+void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid,
+                   std::vector<CellIndex>* newly_occupied = nullptr);
 
 class MappingTask : public Task {
  public:
   std::string Name() const override { return "mapping"; }
-  void Run(AgentState& state) override { IntegrateRays(state.frame, state.belief); }
+  void Run(AgentState& state) override {
+    IntegrateRays(state.frame, state.belief, &state.occupied_log);
+  }
 };
 
 }  // namespace pe::agent

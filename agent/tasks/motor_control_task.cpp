@@ -1,5 +1,6 @@
 #include "agent/tasks/motor_control_task.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "agent/reactive/obstacle_avoidance.hpp"
@@ -12,6 +13,9 @@ namespace {
 // The random walk holds a heading for 1-3 s of sensor time, then draws a new one.
 constexpr double kWalkMinHoldS = 1.0;
 constexpr double kWalkMaxHoldS = 3.0;
+// ... after backing off for this long at this share of full speed (about 11 in).
+constexpr double kWalkBackUpS = 0.75;
+constexpr double kWalkBackUpSpeed = 0.5;
 // Seed offset so that the motor task's stream differs from other seeded parts.
 constexpr std::uint64_t kSeedSalt = 0x6d6f746f72ULL;
 
@@ -21,10 +25,22 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
     : geometry_{config.footprint.base_m, config.max_wheel_speed_mps},
       period_s_(period_s),
       lookahead_m_(config.control.lookahead_m),
+      max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
       rng_(config.seed ^ kSeedSalt) {}
 
 Twist MotorControlTask::RandomWalk(const AgentState& state) {
+  if (walk_change_s_ < 0.0) {
+    // A fresh walk starts by backing off: a robot wedged apex-first against a wall end can
+    // neither turn in place nor go forward without touching it.
+    walk_change_s_ = state.now_s + kWalkBackUpS;
+    walk_heading_rad_ = state.pose.theta;
+    backing_up_ = true;
+  }
+  if (backing_up_ && state.now_s < walk_change_s_) {
+    return {-kWalkBackUpSpeed * geometry_.max_wheel_speed_mps, 0.0};
+  }
+  backing_up_ = false;
   if (state.now_s >= walk_change_s_) {
     std::uniform_real_distribution<double> turn(-kPi, kPi);
     std::uniform_real_distribution<double> hold(kWalkMinHoldS, kWalkMaxHoldS);
@@ -37,21 +53,36 @@ Twist MotorControlTask::RandomWalk(const AgentState& state) {
 void MotorControlTask::Run(AgentState& state) {
   const BehaviourDecision& b = state.behaviour;
   WheelSpeeds desired;
+  bool following = false;
   if (b.open_loop) {
     desired = ClampKeepTurn(*b.open_loop);
   } else if (b.random_walk) {
     desired = TwistToWheels(RandomWalk(state), geometry_);
-  } else if (state.path && !state.path->knots.empty()) {
-    desired = TwistToWheels(PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_),
-                            geometry_);
-  } else if (b.goal) {
-    desired = TwistToWheels(PurePursuit(state.pose, {*b.goal}, lookahead_m_, geometry_), geometry_);
+  } else if ((state.path && !state.path->knots.empty()) || b.goal) {
+    Twist t = state.path && !state.path->knots.empty()
+                  ? PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_)
+                  : PurePursuit(state.pose, {*b.goal}, lookahead_m_, geometry_);
+    if (have_last_turn_) {
+      // Slew-limit the turn rate from the last command actually sent; forward speed is scaled
+      // with it so the arc's curvature stays the one pure pursuit asked for.
+      const double last = state.turn_rate_cmd_rps;
+      const double limited =
+          std::clamp(t.omega_rps, last - max_turn_step_rps_, last + max_turn_step_rps_);
+      if (std::abs(t.omega_rps) > 1e-9 && std::abs(limited) < std::abs(t.omega_rps) &&
+          limited * t.omega_rps > 0.0) {
+        t.v_mps *= limited / t.omega_rps;
+      }
+      t.omega_rps = limited;
+    }
+    desired = TwistToWheels(t, geometry_);
+    following = true;
   }
   if (!b.random_walk) walk_change_s_ = -1.0;  // a new walk starts with a fresh heading
 
   WheelSpeeds out = desired;
   state.avoidance_active = false;
-  if (b.avoid_obstacles) {
+  // Backing off is a reverse move: the front range sensors say nothing about it.
+  if (b.avoid_obstacles && !(b.random_walk && backing_up_)) {
     const AvoidanceResult r = AvoidObstacles(state.frame.ranges, desired, geometry_, period_s_);
     out = r.wheels;
     state.avoidance_active = r.overridden;
@@ -59,11 +90,16 @@ void MotorControlTask::Run(AgentState& state) {
   state.wheels = out;
 
   const double turn = WheelsToTwist(out, geometry_).omega_rps;
+  const bool path_tick = following && !state.avoidance_active;
   if (have_last_turn_) {
-    state.max_turn_rate_jump_rps =
-        std::max(state.max_turn_rate_jump_rps, std::abs(turn - state.turn_rate_cmd_rps));
+    const double jump = std::abs(turn - state.turn_rate_cmd_rps);
+    state.max_turn_rate_jump_rps = std::max(state.max_turn_rate_jump_rps, jump);
+    if (path_tick && last_was_path_) {
+      state.max_path_turn_rate_jump_rps = std::max(state.max_path_turn_rate_jump_rps, jump);
+    }
   }
   have_last_turn_ = true;
+  last_was_path_ = path_tick;
   state.turn_rate_cmd_rps = turn;
 
   // Trying to move: any wheel commanded, turning in place included (pure pursuit spinning towards

@@ -3,7 +3,9 @@
 // a scripted policy's open-loop wheels; the random walk; the planner's path (the PathSource seam:
 // state.path); steering straight to the goal; else stop. Algorithm 2 then overrides near
 // obstacles (unless the decision turns it off). Also feeds the stuck detector and keeps the
-// turn-rate figures for telemetry.
+// turn-rate figures for telemetry. Path following is slew-limited in turn rate
+// (control.turn_accel_rps2), so that a switch to a new best path does not jerk the robot;
+// Algorithm 2, the random walk and policies are not (they must react at once).
 
 #include <random>
 
@@ -27,11 +29,14 @@ class MotorControlTask : public Task {
   DriveGeometry geometry_;
   double period_s_;
   double lookahead_m_;
+  double max_turn_step_rps_;  // path following: largest turn-rate change per run
   StuckDetector stuck_;
   std::mt19937_64 rng_;
   double walk_heading_rad_ = 0.0;
-  double walk_change_s_ = -1.0;  // when to draw the next random heading
+  double walk_change_s_ = -1.0;  // when to draw the next random heading (< 0: walk not started)
+  bool backing_up_ = false;
   bool have_last_turn_ = false;
+  bool last_was_path_ = false;  // the last command came from path/goal following, unmodified
 };
 
 }  // namespace pe::agent

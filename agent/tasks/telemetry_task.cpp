@@ -22,12 +22,11 @@ void TelemetryTask::Run(AgentState& state) {
   t.path.clear();
   t.path_feasible = false;
   t.path_cost = 0.0;
-  t.planner_cycles = 0;
+  t.planner_cycles = state.planner_cycles;
   if (state.path) {
     t.path = state.path->knots;
     t.path_feasible = state.path->feasible;
     t.path_cost = state.path->cost;
-    t.planner_cycles = state.path->cycles;
   }
   t.prediction = state.behaviour.prediction;
   t.prediction_pattern = state.behaviour.prediction_pattern;

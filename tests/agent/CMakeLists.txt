@@ -7,6 +7,9 @@ pe_add_gtest(test_agent
   config_test.cpp firmware_test.cpp layering_test.cpp
   LIBS pe_agent_test_world pe_test_support)
 
+pe_add_gtest(test_agent_wiring wiring_test.cpp
+  LIBS pe_agent_test_world pe_agent_parts pe_test_support nlohmann_json::nlohmann_json)
+
 pe_add_gtest(test_agent_process agent_process_test.cpp
   LIBS pe_agent_test_world pe_test_support pe_lcmtypes
   LABELS lcm TIMEOUT 60)

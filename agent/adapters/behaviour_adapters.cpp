@@ -1,0 +1,124 @@
+#include "agent/adapters/behaviour_adapters.hpp"
+
+#include "common/input_error.hpp"
+
+namespace pe::agent {
+namespace {
+
+// Seed offsets so that each layer's stream differs from the other seeded parts.
+constexpr std::uint64_t kPursuerSalt = 0x7075727375657200ULL;
+constexpr std::uint64_t kEvaderSalt = 0x6576616465720000ULL;
+
+behaviour::SeedSettings SeedSettingsFor(const AgentConfig& c) {
+  behaviour::SeedSettings s;
+  s.num_seeds = c.behaviour.explore_seeds;
+  s.rays = c.behaviour.seed_rays;
+  s.max_range_m = c.behaviour.seed_range_m;
+  // The robot must fit at a seed in any heading, and pass gaps as wide as its base.
+  s.seed_clearance_m = c.footprint.circumradius_m();
+  s.passage_clearance_m = 0.5 * c.footprint.base_m;
+  s.start_radius_m = c.footprint.circumradius_m();
+  return s;
+}
+
+Vec2 GoalOf(const AgentConfig& c) {
+  if (!c.goal) throw InputError("goal: missing required field (the evader must know its goal)");
+  return {c.goal->x_m, c.goal->y_m};
+}
+
+BehaviourDecision ToDecision(const behaviour::BehaviourOutput& out) {
+  BehaviourDecision d;
+  d.mode = std::string(out.mode_name);
+  d.goal = out.goal;
+  d.flee = out.flee;
+  d.random_walk = out.random_walk;
+  return d;
+}
+
+}  // namespace
+
+behaviour::PursuerSettings PursuerSettingsFor(const AgentConfig& c) {
+  behaviour::PursuerSettings s;
+  const BehaviourConfig& b = c.behaviour;
+  s.seeds = SeedSettingsFor(c);
+  s.smart.num_seeds = b.smart_seeds;
+  s.smart.radius_m = b.smart_radius_m;
+  s.prediction.window_s = b.track_window_s;
+  s.prediction.min_time_s = b.prediction_min_time_s;
+  s.rechoose_hz = b.rechoose_hz;
+  s.sight_lost_s = b.sight_lost_s;
+  s.smart_seeding_timeout_s = b.smart_seeding_timeout_s;
+  s.random_walk_s = c.control.random_walk_s;
+  s.seed = c.seed ^ kPursuerSalt;
+  s.use_prediction = b.prediction;
+  s.smart_seeding = b.smart_seeding;
+  return s;
+}
+
+behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& c) {
+  behaviour::EvaderSettings s;
+  const BehaviourConfig& b = c.behaviour;
+  s.seeds = SeedSettingsFor(c);
+  s.evade_radius_m = b.evade_radius_m;
+  s.resume_after_s = b.resume_after_s;
+  s.sight_lost_s = b.sight_lost_s;
+  s.rechoose_hz = b.rechoose_hz;
+  s.random_walk_s = c.control.random_walk_s;
+  s.seed = c.seed ^ kEvaderSalt;
+  s.flee = b.flee;
+  return s;
+}
+
+std::optional<Vec2> SightingNow(const BehaviourInput& in, RobotClass wanted) {
+  if (!in.sees_other) return std::nullopt;
+  // The history is in time order: this frame's sightings are at its end.
+  for (auto it = in.sightings.rbegin(); it != in.sightings.rend() && it->t_s == in.now_s; ++it) {
+    if (it->robot_class == wanted || it->robot_class == RobotClass::kNone) return it->position;
+  }
+  return std::nullopt;
+}
+
+PursuerAdapter::PursuerAdapter(const AgentConfig& config) : layer_(PursuerSettingsFor(config)) {}
+
+std::vector<std::string> PursuerAdapter::ModeNames() const {
+  return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
+}
+
+BehaviourDecision PursuerAdapter::Decide(const BehaviourInput& in) {
+  const behaviour::BehaviourInput bin{in.now_s,
+                                      in.pose,
+                                      in.belief,
+                                      SightingNow(in, RobotClass::kEvader),
+                                      in.stuck,
+                                      in.target_reached,
+                                      in.target_unreachable};
+  const behaviour::BehaviourOutput out = layer_.Step(bin);
+  BehaviourDecision d = ToDecision(out);
+  if (out.prediction) {
+    const behaviour::Prediction& p = *out.prediction;
+    d.prediction = p.point;
+    d.prediction_pattern = std::string(behaviour::PatternName(p.pattern));
+    d.prediction_target_t_s = in.now_s + (p.speed_mps > 1e-9 ? p.distance_m / p.speed_mps : 0.0);
+  }
+  return d;
+}
+
+EvaderAdapter::EvaderAdapter(const AgentConfig& config)
+    : layer_(GoalOf(config), EvaderSettingsFor(config)) {}
+
+std::vector<std::string> EvaderAdapter::ModeNames() const {
+  return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
+}
+
+BehaviourDecision EvaderAdapter::Decide(const BehaviourInput& in) {
+  const behaviour::BehaviourInput bin{in.now_s,
+                                      in.pose,
+                                      in.belief,
+                                      SightingNow(in, RobotClass::kPursuer),
+                                      in.stuck,
+                                      in.target_reached,
+                                      in.target_unreachable};
+  return ToDecision(layer_.Step(bin));
+}
+
+}  // namespace pe::agent

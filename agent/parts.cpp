@@ -1,0 +1,19 @@
+#include "agent/parts.hpp"
+
+#include "agent/adapters/behaviour_adapters.hpp"
+#include "agent/tasks/planner_task.hpp"
+
+namespace pe::agent {
+
+FirmwareParts MakeFirmwareParts(const AgentConfig& config, MonotonicClockUs clock) {
+  FirmwareParts parts;
+  if (config.role == Role::kPursuer) {
+    parts.behaviour = std::make_unique<PursuerAdapter>(config);
+  } else {
+    parts.behaviour = std::make_unique<EvaderAdapter>(config);
+  }
+  parts.planner = std::make_unique<PlannerTask>(config, std::move(clock));
+  return parts;
+}
+
+}  // namespace pe::agent

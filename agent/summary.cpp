@@ -1,0 +1,55 @@
+#include "agent/summary.hpp"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "common/input_error.hpp"
+
+namespace pe::agent {
+
+std::string SummaryJson(const Firmware& fw) {
+  const AgentState& s = fw.state();
+  nlohmann::ordered_json j;
+  j["robot_id"] = fw.config().robot_id;
+  j["role"] = RoleName(fw.config().role);
+  nlohmann::ordered_json modes = nlohmann::ordered_json::object();
+  for (const auto& [mode, seconds] : fw.mode_times()) modes[mode] = seconds;
+  j["mode_time_s"] = modes;
+  j["first_sighting_s"] = s.first_sighting_s;
+  nlohmann::ordered_json predictions = nlohmann::ordered_json::array();
+  for (const PredictionRecord& p : s.predictions) {
+    predictions.push_back(
+        {{"t_s", p.t_s}, {"target_t_s", p.target_t_s}, {"x_m", p.point.x()}, {"y_m", p.point.y()}});
+  }
+  j["predictions"] = predictions;
+  j["max_turn_rate_jump_rps"] = s.max_turn_rate_jump_rps;
+  j["max_path_turn_rate_jump_rps"] = s.max_path_turn_rate_jump_rps;
+  j["planner_cycles"] = s.planner_cycles;
+  const FrameCounters& c = fw.counters();
+  j["frames"] = {{"accepted", c.accepted},
+                 {"rejected", c.rejected},
+                 {"foreign", c.foreign},
+                 {"repeated", c.repeated},
+                 {"stale", c.stale}};
+  return j.dump() + "\n";
+}
+
+void WriteSummary(const Firmware& fw, const std::string& file) {
+  const std::string tmp = file + ".tmp." + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp);
+    if (!out) throw InputError("--summary-out " + file + ": cannot open " + tmp + " for writing");
+    out << SummaryJson(fw);
+    out.flush();
+    if (!out) throw InputError("--summary-out " + file + ": write failed");
+  }
+  if (std::rename(tmp.c_str(), file.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw InputError("--summary-out " + file + ": cannot rename " + tmp + " into place");
+  }
+}
+
+}  // namespace pe::agent

@@ -1,0 +1,21 @@
+#pragma once
+// The agent's end-of-run summary (pe_agent --summary-out FILE), read by pe_experiment
+// (tools/pe_experiment/episode_record.cpp, ReadAgentSummary):
+//   {"robot_id", "role", "mode_time_s": {mode: s}, "first_sighting_s" (-1 if never),
+//    "predictions": [{"t_s", "target_t_s", "x_m", "y_m"}], "max_turn_rate_jump_rps",
+//    "max_path_turn_rate_jump_rps", "planner_cycles",
+//    "frames": {"accepted", "rejected", "foreign", "repeated", "stale"}}
+
+#include <string>
+
+#include "agent/firmware.hpp"
+
+namespace pe::agent {
+
+std::string SummaryJson(const Firmware& firmware);
+
+// Writes SummaryJson to `file` through a temporary file and a rename, so that a reader never sees
+// half a file. Throws InputError when it cannot be written.
+void WriteSummary(const Firmware& firmware, const std::string& file);
+
+}  // namespace pe::agent
