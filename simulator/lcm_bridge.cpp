@@ -24,8 +24,14 @@ LcmBridge::LcmBridge(const std::string& url, const std::vector<std::string>& rob
   for (std::size_t i = 0; i < robot_ids.size(); ++i) {
     sensor_channels_.push_back("SENSORS_" + robot_ids[i]);
     sinks_.push_back(std::make_unique<MotorSink>(MotorSink{this, static_cast<int>(i)}));
-    lcm::Subscription* sub =
-        lcm_->subscribe("MOTOR_" + robot_ids[i], &MotorSink::Handle, sinks_.back().get());
+    // A plain function with a context (not a member-function subscription): UBSan's vptr check
+    // trips over LCM 1.3.1's member-handler subscription class.
+    lcm::Subscription* sub = lcm_->subscribeFunction(
+        "MOTOR_" + robot_ids[i],
+        +[](const lcm::ReceiveBuffer* rbuf, const std::string& channel, MotorSink* sink) {
+          sink->Handle(rbuf, channel);
+        },
+        sinks_.back().get());
     sub->setQueueCapacity(kQueueCapacity);
   }
 }
