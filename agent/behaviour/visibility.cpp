@@ -1,6 +1,7 @@
 #include "agent/behaviour/visibility.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cmath>
 #include <limits>
@@ -15,7 +16,7 @@ constexpr double kStepMargin = kSqrt2 + 1e-3;
 // Safe step codes: 0 = blocking cell; k >= 1: from anywhere in the cell a step of
 // (k - 1) / kCodesPerCell cells meets no blocking cell (capped at 254 / kCodesPerCell).
 constexpr std::uint8_t kBlockedCode = 0;
-constexpr double kCodesPerCell = 2.0;
+constexpr double kCodesPerCell = 4.0;
 double StepCells(std::uint8_t code) { return (code - 1) * (1.0 / kCodesPerCell); }
 // Sphere tracing takes a step when it is at least 1 cell long, and goes back to it from
 // cell-by-cell traversal when a cell allows 2 cells.
@@ -145,70 +146,138 @@ void VisibilityField::Build(const OccupancyGrid& belief) {
   }
 }
 
-double VisibilityField::CastRay(const Vec2& origin, const Vec2& dir, double max_range_m) const {
-  assert(!empty());
-  // Work in cells of the padded grid, where the map's outside is a ring of blocking cells.
+namespace {
+
+// A point on a cell boundary belongs to the cell the ray enters (as in the exact traversal):
+// positions are shifted this far along the direction's signs before flooring [cells].
+constexpr double kBoundaryBias = 1e-9;
+
+// One ray being marched, in cells of the padded grid.
+struct Lane {
+  double t = 0.0;  // distance along the ray [cells]
+  double dx = 0.0, dy = 0.0;
+  double inv_x = 0.0, inv_y = 0.0;  // 1 / |dx|, 1 / |dy| (huge for 0)
+  bool pos_x = false, pos_y = false;
+  double bias_x = 0.0, bias_y = 0.0;  // +-kBoundaryBias, the sign of the direction
+};
+
+Lane MakeLane(const Vec2& dir) {
+  constexpr double kHuge = 1e300;
+  Lane l;
+  l.dx = dir.x();
+  l.dy = dir.y();
+  l.inv_x = l.dx != 0.0 ? 1.0 / std::abs(l.dx) : kHuge;
+  l.inv_y = l.dy != 0.0 ? 1.0 / std::abs(l.dy) : kHuge;
+  // A zero component keeps to the cell above / right of a grid line, as the exact traversal.
+  l.pos_x = l.dx >= 0.0;
+  l.pos_y = l.dy >= 0.0;
+  l.bias_x = l.pos_x ? kBoundaryBias : -kBoundaryBias;
+  l.bias_y = l.pos_y ? kBoundaryBias : -kBoundaryBias;
+  return l;
+}
+
+}  // namespace
+
+// Ray marching: from the current point, step by the larger of two safe steps: the cell's
+// sphere-tracing bound (no blocking cell within it) and the distance to the cell's exit (the cell
+// itself is free). Near walls this is the exact cell-by-cell traversal, in the open it leaps.
+// The step is computed the same way every time, so several rays interleave without branches.
+template <int kLanes>
+void VisibilityField::March(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m,
+                            double* out) const {
   const double inv_res = 1.0 / res_m_;
   const double gx = (origin.x() - origin_.x()) * inv_res + 1.0;
   const double gy = (origin.y() - origin_.y()) * inv_res + 1.0;
-  const double dx = dir.x();
-  const double dy = dir.y();
   const double max_t = max_range_m * inv_res;
-  const int pw = width_ + 2;
-  const int ph = height_ + 2;
+  const std::size_t pw = static_cast<std::size_t>(width_) + 2;
+  const double pw_d = static_cast<double>(width_ + 2);
+  const double ph_d = static_cast<double>(height_ + 2);
   const std::uint8_t* step = step_.data();
-  const int step_x = dx > 0 ? 1 : -1;
-  const int step_y = dy > 0 ? 1 : -1;
-  constexpr double kInf = 1e300;
-  const double inv_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
-  const double inv_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
-
-  double t = 0.0;
-  while (true) {
-    const double px = gx + t * dx;
-    const double py = gy + t * dy;
-    // Truncation is floor here (px, py >= 0), and much cheaper than std::floor.
-    if (px < 0.0 || py < 0.0) return std::min(t, max_t) * res_m_;
-    int ix = static_cast<int>(px);
-    int iy = static_cast<int>(py);
-    if (ix >= pw || iy >= ph) return std::min(t, max_t) * res_m_;
-    const std::uint8_t code = step[static_cast<std::size_t>(iy) * pw + ix];
-    if (code == kBlockedCode) return std::min(t, max_t) * res_m_;
-    if (code >= kMinSphereCode) {
-      t += StepCells(code);
-      if (t > max_t) return max_range_m;
-      continue;
+  const std::size_t n = dirs.size();
+  if (!(gx >= 0.0 && gy >= 0.0 && gx < pw_d && gy < ph_d)) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = 0.0;
+    return;
+  }
+  std::array<Lane, kLanes> lanes;
+  std::array<std::size_t, kLanes> ray;
+  std::size_t next = 0;
+  int active = 0;
+  for (int k = 0; k < kLanes; ++k) {
+    if (next < n) {
+      lanes[k] = MakeLane(dirs[next]);
+      ray[k] = next++;
+      ++active;
+    } else {
+      ray[k] = n;  // idle
     }
-    // Close to a wall: exact 4-connected traversal (as pe::TraverseRay) until clear again.
-    double t_max_x = dx != 0.0 ? t + (step_x > 0 ? (ix + 1 - px) : (px - ix)) * inv_x : kInf;
-    double t_max_y = dy != 0.0 ? t + (step_y > 0 ? (iy + 1 - py) : (py - iy)) * inv_y : kInf;
-    while (true) {
-      if (t_max_x < t_max_y) {
-        t = t_max_x;
-        t_max_x += inv_x;
-        ix += step_x;
+  }
+  while (active > 0) {
+    for (int k = 0; k < kLanes; ++k) {
+      if (ray[k] == n) continue;
+      Lane& l = lanes[k];
+      const double px = gx + l.t * l.dx;
+      const double py = gy + l.t * l.dy;
+      const double qx = px + l.bias_x;
+      const double qy = py + l.bias_y;
+      bool done = false;
+      double result = 0.0;
+      if (qx < 0.0 || qy < 0.0 || qx >= pw_d || qy >= ph_d) {
+        done = true;  // only through the blocking ring, so at its edge
+        result = std::min(l.t, max_t) * res_m_;
       } else {
-        t = t_max_y;
-        t_max_y += inv_y;
-        iy += step_y;
+        const int ix = static_cast<int>(qx);  // floor: qx, qy >= 0
+        const int iy = static_cast<int>(qy);
+        const std::uint8_t code = step[static_cast<std::size_t>(iy) * pw + ix];
+        if (code == kBlockedCode) {
+          done = true;
+          result = std::min(l.t, max_t) * res_m_;
+        } else {
+          // Distance to the cell's exit: at least kBoundaryBias, so every step makes progress.
+          const double exit_x = (l.pos_x ? (ix + 1 - px) : (px - ix)) * l.inv_x;
+          const double exit_y = (l.pos_y ? (iy + 1 - py) : (py - iy)) * l.inv_y;
+          l.t += std::max(StepCells(code), std::min(exit_x, exit_y));
+          if (l.t > max_t) {
+            done = true;
+            result = max_range_m;
+          }
+        }
       }
-      if (t > max_t) return max_range_m;
-      if (ix < 0 || iy < 0 || ix >= pw || iy >= ph) return t * res_m_;
-      const std::uint8_t c = step[static_cast<std::size_t>(iy) * pw + ix];
-      if (c == kBlockedCode) return t * res_m_;
-      if (c >= kLeaveDdaCode) {
-        // The point at t lies on this cell's boundary, so the cell's bound holds for it.
-        t += StepCells(c);
-        if (t > max_t) return max_range_m;
-        break;
+      if (done) {
+        out[ray[k]] = result;
+        if (next < n) {
+          lanes[k] = MakeLane(dirs[next]);
+          ray[k] = next++;
+        } else {
+          ray[k] = n;
+          --active;
+        }
       }
     }
   }
 }
 
+double VisibilityField::CastRay(const Vec2& origin, const Vec2& dir, double max_range_m) const {
+  assert(!empty());
+  double out = 0.0;
+  March<1>(origin, std::span<const Vec2>(&dir, 1), max_range_m, &out);
+  return out;
+}
+
+void VisibilityField::CastRays(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m,
+                               std::span<double> out) const {
+  assert(!empty() && out.size() >= dirs.size());
+  March<8>(origin, dirs, max_range_m, out.data());
+}
+
 double VisibilityField::Score(const Vec2& p, std::span<const Vec2> dirs, double max_range_m) const {
+  constexpr std::size_t kChunk = 256;
+  std::array<double, kChunk> lengths;
   double sum = 0.0;
-  for (const Vec2& dir : dirs) sum += CastRay(p, dir, max_range_m);
+  for (std::size_t i = 0; i < dirs.size(); i += kChunk) {
+    const std::size_t m = std::min(kChunk, dirs.size() - i);
+    CastRays(p, dirs.subspan(i, m), max_range_m, std::span<double>(lengths.data(), m));
+    for (std::size_t j = 0; j < m; ++j) sum += lengths[j];
+  }
   return sum;
 }
 

@@ -42,6 +42,9 @@ class VisibilityField {
   // Same result as pe::CastRay on the grid it was built from (to floating-point rounding): the
   // distance along the unit vector dir to the first blocking cell, or max_range_m.
   double CastRay(const Vec2& origin, const Vec2& dir, double max_range_m) const;
+  // CastRay for many directions from one origin (interleaved: several times faster).
+  void CastRays(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m,
+                std::span<double> out) const;
   // Sum of ray lengths, as VisibilityScore.
   double Score(const Vec2& p, int rays, double max_range_m) const;
   // Score with precomputed unit directions (see RayDirections).
@@ -69,6 +72,9 @@ class VisibilityField {
   std::vector<std::uint8_t> ClearMask(double clearance_m) const;
 
  private:
+  template <int kLanes>
+  void March(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m, double* out) const;
+
   // Distance (in cells) from a cell centre to the nearest blocking cell centre, with the map's
   // outside counted as blocking; indexed on a grid padded by one cell on each side.
   float CentreDistance(int ix, int iy) const {

@@ -93,6 +93,36 @@ TEST(VisibilityTest, FieldRaysMatchTheExactRayCast) {
   EXPECT_LE(worst, 1.5 * kIn);
 }
 
+TEST(VisibilityTest, RaysFromCellCornersAndAlongGridLinesMatchTheExactRayCast) {
+  // Origins on cell corners and edges, directions along and near the axes: where a marcher that
+  // floors positions can get stuck on a boundary.
+  const OccupancyGrid g = RandomField(200, 3);
+  const VisibilityField field(g);
+  std::vector<Vec2> dirs = RayDirections(180);
+  for (const Vec2& d : {Vec2(1, 0), Vec2(0, 1), Vec2(-1, 0), Vec2(0, -1)}) dirs.push_back(d);
+  std::vector<double> fast(dirs.size());
+  int off = 0;
+  int rays = 0;
+  for (const Vec2& o : {In(100, 100), In(20, 30), In(150.5, 60), In(42, 77.5), In(1, 1),
+                        In(120, 20), In(60, 160), In(170, 130)}) {
+    // A boundary point touching an obstacle is inside it or not depending on the direction;
+    // only free corners compare.
+    const CellIndex c = g.WorldToCell(o);
+    if (g.IsOccupied(c.x, c.y) || g.IsOccupied(c.x - 1, c.y) || g.IsOccupied(c.x, c.y - 1) ||
+        g.IsOccupied(c.x - 1, c.y - 1)) {
+      continue;
+    }
+    field.CastRays(o, dirs, 240 * kIn, fast);
+    for (std::size_t i = 0; i < dirs.size(); ++i, ++rays) {
+      const double exact = pe::CastRay(g, o, dirs[i], 240 * kIn);
+      EXPECT_NEAR(fast[i], exact, 1.5 * kIn) << o.transpose() / kIn << " dir " << i;
+      if (std::abs(fast[i] - exact) > 1e-6) ++off;
+    }
+  }
+  EXPECT_GE(rays, 3 * static_cast<int>(dirs.size()));
+  EXPECT_LE(off, rays / 50);
+}
+
 TEST(VisibilityTest, ScoreMatchesTheReferenceDefinition) {
   const OccupancyGrid g = RandomField(200, 5);
   const VisibilityField field(g);
