@@ -1,5 +1,6 @@
 # pe_behaviour: the pursuer's and the evader's behaviour layers (paper sections IV and V):
 # visibility (Algorithm 3), motion prediction (Algorithm 4) and the mode state machines. Pure
 # algorithms: no LCM, no OpenCV, time passed in, seeded RNGs.
-add_library(pe_behaviour STATIC visibility.cpp prediction.cpp modes.cpp pursuer.cpp evader.cpp)
+add_library(pe_behaviour STATIC visibility.cpp prediction.cpp modes.cpp pursuer.cpp evader.cpp
+  settings_io.cpp)
 target_link_libraries(pe_behaviour PUBLIC pe_common)
