@@ -141,7 +141,7 @@ std::string WriteTable1(const ExperimentConfig& config, const std::vector<Episod
 
   std::ostringstream md;
   md << "# Table I: " << config.name << " (" << config.episodes << " episodes per scenario)\n\n";
-  md << "Ours, with 95 % confidence intervals (Wilson for counts, Student's t for means). "
+  md << "Ours, with 95 % confidence intervals (Wilson for counts, percentile bootstrap for means). "
         "Distances are averaged over all finished episodes and over the lost ones only "
         "(evader to goal: episodes the evader did not win; pursuer to evader: episodes the "
         "pursuer did not win), since the paper does not say which it used.\n\n";

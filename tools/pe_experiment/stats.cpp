@@ -3,23 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <random>
 
 namespace pe::experiment {
-namespace {
-
-// Two-sided 97.5 % quantile of Student's t with `dof` degrees of freedom.
-double TQuantile975(int dof) {
-  static constexpr double kTable[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306,
-                                      2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131, 2.120,
-                                      2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064,
-                                      2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
-  if (dof <= 30) return kTable[std::max(dof, 1) - 1];
-  if (dof <= 60) return 2.042 + (2.000 - 2.042) * (dof - 30) / 30.0;
-  if (dof <= 120) return 2.000 + (1.980 - 2.000) * (dof - 60) / 60.0;
-  return 1.960;
-}
-
-}  // namespace
 
 Interval WilsonInterval(int successes, int n) {
   Interval r;
@@ -46,11 +32,20 @@ Interval MeanInterval(const std::vector<double>& samples) {
   const double mean = std::accumulate(samples.begin(), samples.end(), 0.0) / r.n;
   r.value = r.low = r.high = mean;
   if (r.n < 2) return r;
-  double ss = 0.0;
-  for (double s : samples) ss += (s - mean) * (s - mean);
-  const double half = TQuantile975(r.n - 1) * std::sqrt(ss / (r.n - 1)) / std::sqrt(r.n);
-  r.low = mean - half;
-  r.high = mean + half;
+  // Percentile bootstrap: unlike a t interval it stays inside the data's range (distances and
+  // times are never negative) and assumes no normality. A fixed seed keeps tables reproducible.
+  constexpr int kResamples = 4000;
+  std::mt19937_64 rng(0x5eed);
+  std::uniform_int_distribution<int> pick(0, r.n - 1);
+  std::vector<double> means(kResamples);
+  for (double& m : means) {
+    double sum = 0.0;
+    for (int i = 0; i < r.n; ++i) sum += samples[pick(rng)];
+    m = sum / r.n;
+  }
+  std::sort(means.begin(), means.end());
+  r.low = means[static_cast<std::size_t>(0.025 * (kResamples - 1))];
+  r.high = means[static_cast<std::size_t>(0.975 * (kResamples - 1))];
   return r;
 }
 

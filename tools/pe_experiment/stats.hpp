@@ -1,5 +1,5 @@
 #pragma once
-// Confidence intervals for the experiment's table: Wilson for win counts, Student's t for means.
+// Confidence intervals for the experiment's table: Wilson for win counts, bootstrap for means.
 
 #include <vector>
 
@@ -15,7 +15,8 @@ struct Interval {
 // 95 % Wilson score interval of a proportion `successes / n` (n = 0 gives [0, 1]).
 Interval WilsonInterval(int successes, int n);
 
-// Mean and 95 % t interval of the samples (one sample: the interval is the point).
+// Mean and 95 % percentile-bootstrap interval of the samples (deterministic; one sample: the
+// interval is the point).
 Interval MeanInterval(const std::vector<double>& samples);
 
 }  // namespace pe::experiment

@@ -1,0 +1,166 @@
+// pe_experiment end to end: a small experiment (two scenarios x three episodes of real processes),
+// the shape of every output, counts that agree, -j independence and reproduction with pe_run.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "tests/support/process.hpp"
+
+namespace pe::test {
+namespace {
+
+using namespace std::chrono_literals;
+namespace fs = std::filesystem;
+
+const std::string kExperiment = SourcePath("tests/experiment/data/small_experiment.yaml");
+
+std::string ReadAll(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+using Row = std::map<std::string, std::string>;
+
+std::vector<Row> ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  const auto split = [](const std::string& l) {
+    std::vector<std::string> out;
+    std::stringstream ss(l);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) out.push_back(cell);
+    if (!l.empty() && l.back() == ',') out.emplace_back();
+    return out;
+  };
+  if (std::getline(in, line)) header = split(line);
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    Row r;
+    for (std::size_t i = 0; i < header.size() && i < cells.size(); ++i) r[header[i]] = cells[i];
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+// The experiment runs once (twice: -j 1 and -j 2) and every check reads its outputs; ctest runs
+// each TEST in a process of its own, so the checks are functions of one TEST, not a fixture.
+void CheckShape(const std::string& one) {
+  for (const char* f : {"table1.md", "table1.csv", "table1.json", "episodes.csv"}) {
+    EXPECT_TRUE(fs::exists(one + "/" + f)) << f;
+  }
+  for (const char* png :
+       {"fig5_paths_short_0pct.png", "fig5_paths_short_20pct.png", "fig6_behaviours.png"}) {
+    const cv::Mat img = cv::imread(one + "/" + png);
+    EXPECT_FALSE(img.empty()) << png;
+  }
+  const auto rows = ReadCsv(one + "/episodes.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  for (const Row& r : rows) {
+    for (const char* key : {"scenario", "seed", "outcome", "sim_time_s", "evader_goal_distance_in",
+                            "pursuer_evader_distance_in", "pursuer_first_sighting_s",
+                            "evader_first_sighting_s", "pursuer_mean_prediction_error_in"}) {
+      EXPECT_TRUE(r.count(key)) << key;
+    }
+    EXPECT_NE(r.at("outcome"), "failed") << r.at("reason");
+    EXPECT_NE(r.at("outcome"), "aborted") << r.at("reason");
+    // Every episode accounts its time per behaviour: the pursuer's modes sum to the episode time.
+    double pursuer_s = 0.0;
+    for (const auto& [k, v] : r) {
+      if (k.rfind("pursuer_", 0) == 0 && k.size() > 2 && k.substr(k.size() - 2) == "_s" &&
+          k != "pursuer_first_sighting_s" && !v.empty()) {
+        pursuer_s += std::stod(v);
+      }
+    }
+    EXPECT_NEAR(pursuer_s, std::stod(r.at("sim_time_s")), 0.2);
+  }
+  const std::string md = ReadAll(one + "/table1.md");
+  EXPECT_NE(md.find("The paper's Table I"), std::string::npos);
+  EXPECT_NE(md.find("Wall time of the whole run"), std::string::npos);
+}
+
+void CheckCounts(const std::string& one) {
+  const nlohmann::json table = nlohmann::json::parse(ReadAll(one + "/table1.json"));
+  const auto rows = ReadCsv(one + "/episodes.csv");
+  ASSERT_EQ(table["scenarios"].size(), 2u);
+  for (const auto& s : table["scenarios"]) {
+    std::map<std::string, int> counted;
+    for (const Row& r : rows) {
+      if (r.at("scenario") == s["name"].get<std::string>()) ++counted[r.at("outcome")];
+    }
+    EXPECT_EQ(s["episodes"].get<int>(), 3);
+    EXPECT_EQ(s["evader_wins"].get<int>(), counted["evader_won"]);
+    EXPECT_EQ(s["pursuer_wins"].get<int>(), counted["pursuer_won"]);
+    EXPECT_EQ(s["timeouts"].get<int>(), counted["timeout"]);
+    EXPECT_EQ(s["aborted"].get<int>(), counted["aborted"] + counted["failed"]);
+  }
+}
+
+void CheckReproduction(const std::string& one) {
+  const auto rows = ReadCsv(one + "/episodes.csv");
+  ASSERT_FALSE(rows.empty());
+  const Row& row = rows.back();  // short_20pct, the last seed
+  ASSERT_EQ(row.at("scenario"), "short_20pct");
+  const RunResult r =
+      pe::test::Run({BinPath("pe_run"), SourcePath("tests/experiment/data/short_20pct.yaml"),
+                     "--seed", row.at("seed")},
+                    120s);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(launch::LastLine(r.out));
+  EXPECT_EQ(j["outcome"].get<std::string>(), row.at("outcome"));
+  EXPECT_NEAR(j["sim_time_s"].get<double>(), std::stod(row.at("sim_time_s")), 1e-3);
+  EXPECT_NEAR(j["evader_goal_distance_in"].get<double>(),
+              std::stod(row.at("evader_goal_distance_in")), 1e-3);
+  EXPECT_NEAR(j["pursuer_evader_distance_in"].get<double>(),
+              std::stod(row.at("pursuer_evader_distance_in")), 1e-3);
+}
+
+TEST(Experiment, SmallExperimentEndToEnd) {
+  const std::string one = TempDir() + "/j1";
+  const std::string two = TempDir() + "/j2";
+  const RunResult a =
+      pe::test::Run({BinPath("pe_experiment"), kExperiment, "-j", "1", "--out", one}, 600s);
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const RunResult b =
+      pe::test::Run({BinPath("pe_experiment"), kExperiment, "-j", "2", "--out", two}, 600s);
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  {
+    SCOPED_TRACE("output shape");
+    CheckShape(one);
+  }
+  {
+    SCOPED_TRACE("table counts");
+    CheckCounts(one);
+  }
+  EXPECT_EQ(ReadAll(one + "/episodes.csv"), ReadAll(two + "/episodes.csv"))
+      << "-j 1 and -j 2 played different episodes";
+  {
+    SCOPED_TRACE("pe_run reproduces a row");
+    CheckReproduction(one);
+  }
+}
+
+TEST(ExperimentInput, BadFilesAndFlagsExitTwoNamingThem) {
+  const RunResult missing = pe::test::Run({BinPath("pe_experiment"), "/nonexistent/e.yaml"}, 30s);
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("/nonexistent/e.yaml"), std::string::npos) << missing.err;
+  const std::string dir = TempDir();
+  std::ofstream(dir + "/bad.yaml") << "episodes: many\nscenarios: []\n";
+  const RunResult bad = pe::test::Run({BinPath("pe_experiment"), dir + "/bad.yaml"}, 30s);
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("episodes"), std::string::npos) << bad.err;
+  const RunResult flag = pe::test::Run({BinPath("pe_experiment"), kExperiment, "-j", "zero"}, 30s);
+  EXPECT_EQ(flag.exit_code, 2);
+}
+
+}  // namespace
+}  // namespace pe::test
