@@ -26,6 +26,10 @@ const char* OpName(Op op) {
       return "crossover";
     case Op::kFresh:
       return "fresh";
+    case Op::kTighten:
+      return "tighten";
+    case Op::kFlip:
+      return "flip";
   }
   return "?";
 }
@@ -318,7 +322,87 @@ bool FreshPath(Path& path, const OperatorContext& ctx) {
   path.knots[path.size++] = g;
   path.repair = {};
   RepairPasses(path, ctx, kRepairPasses + 1);
+  Shortcut(path, ctx);
   return true;
+}
+
+bool TightenKnot(Path& path, const OperatorContext& ctx) {
+  if (path.collides || path.size <= 2) return false;
+  const FootprintChecker& check = *ctx.checker;
+  const int j = UniformInt(*ctx.rng, 1, path.size - 2);
+  const Vec2 a = path.knots[j - 1], p = path.knots[j], b = path.knots[j + 1];
+  if (check.SegmentFree(a, b)) {
+    RemoveAt(path, j);
+    return true;
+  }
+  // The foot of p on the chord a-b: there the corner at p would vanish.
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  if (l2 < 1e-18) return false;
+  const Vec2 foot = a + std::clamp((p - a).dot(d) / l2, 0.0, 1.0) * d;
+  const double h_in = j >= 2 ? SegmentHeading(path, j - 2, 0.0) : 0.0;
+  double t = 0.5;
+  for (int k = 0; k < 4; ++k, t *= 0.5) {
+    const Vec2 q = p + t * (foot - p);
+    if (!check.SegmentFree(a, q) || !check.SegmentFree(q, b)) continue;
+    const double h1 = std::atan2(q.y() - a.y(), q.x() - a.x());
+    const double h2 = std::atan2(b.y() - q.y(), b.x() - q.x());
+    if (!check.TurnFree(q, h1, h2)) continue;
+    if (j >= 2 && !check.TurnFree(a, h_in, h1)) continue;
+    path.knots[j] = q;
+    return true;
+  }
+  return false;
+}
+
+bool FlipKnot(Path& path, const OperatorContext& ctx) {
+  if (path.size <= 2) return false;
+  const int j = UniformInt(*ctx.rng, 1, path.size - 2);
+  const Vec2 a = path.knots[j - 1], p = path.knots[j], b = path.knots[j + 1];
+  const Vec2 d = b - a;
+  const double l2 = d.squaredNorm();
+  if (l2 < 1e-18) return false;
+  const Vec2 foot = a + std::clamp((p - a).dot(d) / l2, 0.0, 1.0) * d;
+  Vec2 dir = foot - p;
+  if (dir.squaredNorm() < 1e-12) {
+    dir = Vec2(-d.y(), d.x()) * (UniformInt(*ctx.rng, 0, 1) ? 1.0 : -1.0);
+  }
+  dir.normalize();
+  // Into the obstacle, then out of it on the far side.
+  const double step = ctx.map->resolution_m();
+  const double band = ctx.checker->radii().band_m;
+  const double max_m = (ctx.hi - ctx.lo).norm();
+  double dist = step;
+  bool entered = false;
+  for (; dist <= max_m; dist += step) {
+    const Vec2 q = p + dist * dir;
+    if (q != ctx.Clamp(q)) return false;
+    if (ctx.map->ClearanceLowerBound(q) < band) {
+      entered = true;
+      break;
+    }
+  }
+  if (!entered) return false;
+  const double out = MarchToClear(ctx, p, dir, dist);
+  if (out < 0) return false;
+  path.knots[j] = ctx.Clamp(p + (out + ctx.settings->repair_step_m) * dir);
+  path.repair = {};
+  RepairPasses(path, ctx, kRepairPasses + 1);
+  Shortcut(path, ctx);
+  return true;
+}
+
+bool Shortcut(Path& path, const OperatorContext& ctx) {
+  bool dropped = false;
+  for (int i = 0; i + 2 < path.size; ++i) {
+    for (int k = path.size - 1; k > i + 1; --k) {
+      if (!ctx.checker->SegmentFree(path.knots[i], path.knots[k])) continue;
+      for (int n = k - i - 1; n > 0; --n) RemoveAt(path, i + 1);
+      dropped = true;
+      break;
+    }
+  }
+  return dropped;
 }
 
 bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx) {

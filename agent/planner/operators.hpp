@@ -24,8 +24,10 @@ enum class Op : int {
   kRepair,
   kCrossover,
   kFresh,
+  kTighten,
+  kFlip,
 };
-inline constexpr int kOpCount = 9;
+inline constexpr int kOpCount = 11;
 const char* OpName(Op op);
 
 struct OperatorContext {
@@ -66,8 +68,22 @@ bool SmoothCorner(Path& path, const OperatorContext& ctx);
 // revealed bit by bit.
 bool RepairCollision(Path& path, const OperatorContext& ctx);
 // Diversity: replaces the interior by 1..3 knots drawn uniformly over the map (in order along the
-// start-goal line), then repairs it as RepairCollision would (several passes).
+// start-goal line), then repairs it as RepairCollision would (several passes) and shortcuts it,
+// so that a path of a new way round arrives nearly as short as its class allows.
 bool FreshPath(Path& path, const OperatorContext& ctx);
+// Taut string (the optimum is the taut path round the obstacles): moves a random interior knot of a
+// feasible path straight towards the line between its neighbours, as far as its two segments and
+// its turn stay free (half the way, else 1/4, 1/8, 1/16 of it), and drops the knot when the
+// shortcut between its neighbours is free. Returns false when no move keeps the path free.
+bool TightenKnot(Path& path, const OperatorContext& ctx);
+// Another way round (a jump of homotopy class that small steps cannot make): a random interior
+// knot is carried straight across the obstacle its corner bends round (towards and past the chord
+// of its neighbours, through the blocked cells) to the first spot beyond it where it can turn,
+// then the path is repaired and shortcut. Returns false when there is no obstacle to cross.
+bool FlipKnot(Path& path, const OperatorContext& ctx);
+// Greedy shortcut: from each knot, straight to the farthest later knot in free sight (segments
+// only; turns are left to the evaluation). Returns true when a knot was dropped.
+bool Shortcut(Path& path, const OperatorContext& ctx);
 // One-point crossover: child = a's knots before a random cut + b's knots from a random cut on.
 bool Crossover(const Path& a, const Path& b, Path& child, const OperatorContext& ctx);
 

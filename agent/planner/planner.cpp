@@ -21,6 +21,29 @@ const PlannerSettings& Validated(const PlannerSettings& s) {
 
 }  // namespace
 
+Signature PathSignature(const Path& path) {
+  std::array<double, kMaxKnots> cum{};
+  for (int i = 1; i < path.size; ++i)
+    cum[i] = cum[i - 1] + (path.knots[i] - path.knots[i - 1]).norm();
+  const double total = cum[path.size - 1];
+  Signature sig;
+  int seg = 0;
+  for (int k = 0; k < kNicheSamples; ++k) {
+    const double at = total * (k + 1) / (kNicheSamples + 1);
+    while (seg + 2 < path.size && cum[seg + 1] < at) ++seg;
+    const double len = cum[seg + 1] - cum[seg];
+    const double t = len > 0 ? std::clamp((at - cum[seg]) / len, 0.0, 1.0) : 0.0;
+    sig[k] = path.knots[seg] + t * (path.knots[seg + 1] - path.knots[seg]);
+  }
+  return sig;
+}
+
+double SignatureDistance(const Signature& a, const Signature& b) {
+  double d2 = 0.0;
+  for (int k = 0; k < kNicheSamples; ++k) d2 = std::max(d2, (a[k] - b[k]).squaredNorm());
+  return std::sqrt(d2);
+}
+
 Planner::Planner(const PlannerSettings& settings, const TriangleShape& robot, std::uint64_t seed)
     : settings_(Validated(settings)),
       robot_(robot),
@@ -123,12 +146,21 @@ void Planner::Initialise() {
   while (static_cast<int>(population_.size()) < settings_.population) {
     population_.push_back(RandomPath());
   }
+  signatures_.resize(population_.size());
+  distances_.assign(population_.size() * population_.size(), 0.0);
   best_ = 0;
   dirty_ = true;
 }
 
 void Planner::Reevaluate() {
   for (Path& path : population_) evaluator_.Evaluate(path, start_.theta, evaluation_);
+  const int n = static_cast<int>(population_.size());
+  for (int i = 0; i < n; ++i) signatures_[i] = PathSignature(population_[i]);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < n; ++k) {
+      distances_[i * n + k] = SignatureDistance(signatures_[i], signatures_[k]);
+    }
+  }
   seen_map_version_ = clearance_.version();
   seen_eval_version_ = evaluation_.version();
   dirty_ = false;
@@ -194,6 +226,57 @@ int Planner::Worst() const {
   return worst;
 }
 
+void Planner::Store(int slot, const Path& path, const Signature& sig) {
+  const int n = static_cast<int>(population_.size());
+  population_[slot] = path;
+  signatures_[slot] = sig;
+  for (int k = 0; k < n; ++k) {
+    const double d = k == slot ? 0.0 : SignatureDistance(sig, signatures_[k]);
+    distances_[slot * n + k] = d;
+    distances_[k * n + slot] = d;
+  }
+}
+
+int Planner::ReplacementFor(const Path& child, const Signature& sig) {
+  const double r = settings_.niche_radius_m;
+  const int n = static_cast<int>(population_.size());
+  if (r > 0.0) {
+    // Its own niche: the child competes with the worst of the paths like it (never the best).
+    int near = -1;
+    for (int i = 0; i < n; ++i) {
+      if (i == best_ || SignatureDistance(sig, signatures_[i]) > r) continue;
+      if (near < 0 || Better(population_[near], population_[i])) near = i;
+    }
+    if (near >= 0) {
+      if (!Better(child, population_[near])) return -1;
+      ++stats_.niche_replacements;
+      return near;
+    }
+    // A new way round (or the best's own niche): it takes the slot of the worst redundant path,
+    // one that a better path of its own niche stands for.
+    if (!child.collides) {
+      int redundant = -1;
+      for (int i = 0; i < n; ++i) {
+        if (i == best_ || (redundant >= 0 && Better(population_[i], population_[redundant]))) {
+          continue;
+        }
+        for (int k = 0; k < n; ++k) {
+          if (k != i && distances_[i * n + k] <= r && Better(population_[k], population_[i])) {
+            redundant = i;
+            break;
+          }
+        }
+      }
+      if (redundant >= 0) {
+        ++stats_.novel_replacements;
+        return redundant;
+      }
+    }
+  }
+  const int worst = Worst();
+  return Better(population_[worst], child) ? -1 : worst;
+}
+
 void Planner::Cycle() {
   ++stats_.cycles;
   const int parent = Tournament();
@@ -229,6 +312,12 @@ void Planner::Cycle() {
     case Op::kFresh:
       applied = FreshPath(child_, ctx_);
       break;
+    case Op::kTighten:
+      applied = TightenKnot(child_, ctx_);
+      break;
+    case Op::kFlip:
+      applied = FlipKnot(child_, ctx_);
+      break;
     case Op::kCrossover: {
       const int other = Tournament();
       applied = Crossover(population_[parent], population_[other], child_, ctx_);
@@ -258,11 +347,12 @@ void Planner::Cycle() {
       return;
     }
   }
-  const int worst = Worst();
-  if (Better(population_[worst], child_)) return;
-  population_[worst] = child_;
+  const Signature sig = PathSignature(child_);
+  const int slot = ReplacementFor(child_, sig);
+  if (slot < 0) return;
+  Store(slot, child_, sig);
   ++stats_.children_accepted;
-  ConsiderBest(worst);
+  ConsiderBest(slot);
 }
 
 void Planner::RunCycles(const OccupancyGrid& belief, int cycles) {

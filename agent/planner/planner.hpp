@@ -36,6 +36,8 @@ struct PlannerStats {
   std::uint64_t cycles = 0;
   std::uint64_t children_accepted = 0;    // replaced the worst path
   std::uint64_t duplicates_rejected = 0;  // children equal to a path already held
+  std::uint64_t niche_replacements = 0;   // accepted children that replaced one of their niche
+  std::uint64_t novel_replacements = 0;   // accepted children of a new niche (a redundant slot)
   std::uint64_t best_switches = 0;        // Best() became another path
   std::uint64_t jerky_switches = 0;       // of those, first heading changed > switch_heading_rad
   std::uint64_t switches_held_back = 0;   // better paths not taken because of the hysteresis
@@ -48,6 +50,13 @@ struct PlannerStats {
   std::uint64_t map_version = 0;
   Evaluator::Counters evaluator;
 };
+
+// Points equally spaced along a path (start and goal excluded): what niching compares.
+inline constexpr int kNicheSamples = 8;
+using Signature = std::array<Vec2, kNicheSamples>;
+Signature PathSignature(const Path& path);
+// Largest distance between corresponding sample points.
+double SignatureDistance(const Signature& a, const Signature& b);
 
 class Planner {
  public:
@@ -98,6 +107,9 @@ class Planner {
   int Worst() const;
   void ConsiderBest(int candidate);
   void Reevaluate();
+  // Where the child goes (an index), or -1 to drop it.
+  int ReplacementFor(const Path& child, const Signature& sig);
+  void Store(int slot, const Path& path, const Signature& sig);
 
   PlannerSettings settings_;
   TriangleShape robot_;
@@ -118,6 +130,8 @@ class Planner {
   std::uint64_t seen_eval_version_ = 0;
 
   std::vector<Path> population_;
+  std::vector<Signature> signatures_;  // one per path, for niching
+  std::vector<double> distances_;      // SignatureDistance between paths i and k at [i * n + k]
   int best_ = 0;
   Path child_;
   std::array<double, kOpCount> credit_{};

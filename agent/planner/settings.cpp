@@ -42,6 +42,7 @@ const DoubleField kDoubleFields[] = {
     {"repair_memory_radius_m", &PlannerSettings::repair_memory_radius_m, 0.0, 50.0},
     {"credit_decay", &PlannerSettings::credit_decay, 0.0, 0.999999},
     {"min_op_probability", &PlannerSettings::min_op_probability, 0.0, 0.125},
+    {"niche_radius_m", &PlannerSettings::niche_radius_m, 0.0, 20.0},
     {"knot_reached_m", &PlannerSettings::knot_reached_m, 0.0, 5.0},
     {"switch_heading_rad", &PlannerSettings::switch_heading_rad, 0.0, kPi},
     {"switch_margin_m", &PlannerSettings::switch_margin_m, 0.0, 100.0},

@@ -36,6 +36,13 @@ struct PlannerSettings {
   double credit_decay = 0.98;        // [0, 1) per use of the operator
   double min_op_probability = 0.03;  // [0, 0.125]
 
+  // Diversity (niches): two paths whose sample points (kNicheSamples, equally spaced along each)
+  // all lie within niche_radius_m of each other's are one niche, i.e. very likely one way round the
+  // obstacles. A child replaces the worst of its own niche, so other ways round are not crowded
+  // out; a feasible child of a new way round takes the slot of a path that a better one of its
+  // niche makes redundant. 0 switches niching off (replace the global worst).
+  double niche_radius_m = 0.5;  // [0, 20]
+
   // Following the robot and switching paths.
   double knot_reached_m = 0.1;      // [0, 5] a knot this close to the robot is dropped
   double switch_heading_rad = 0.1;  // [0, pi] first-segment turn that counts as a jerk

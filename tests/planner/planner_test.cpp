@@ -214,9 +214,19 @@ TEST(Planner, NotifiedObstaclesReachThePopulationAtOnce) {
     belief.Set(c, Cell::kOccupied);
     wall.push_back(c);
   }
+  const Path before = planner.Best();
+  ASSERT_TRUE(PathHitsGrid(belief, before, 0.0));  // the wall cuts the old best
   planner.NotifyOccupied(wall);
   planner.RunCycles(belief, 0);  // re-evaluation only
-  EXPECT_FALSE(planner.BestFeasible());
+  // Every path is judged against the new wall at once: the old best now collides, and any path
+  // still called feasible (niching may hold one that already went round) really is.
+  int colliding = 0;
+  for (const Path& p : planner.population()) {
+    colliding += p.collides;
+    if (!p.collides) EXPECT_FALSE(PathHitsGrid(belief, p, 0.0));
+  }
+  EXPECT_GT(colliding, 0);
+  EXPECT_FALSE(planner.BestFeasible() && planner.Best().length_m == before.length_m);
   planner.RunCycles(belief, 4000);
   EXPECT_TRUE(planner.BestFeasible());
   EXPECT_FALSE(PathHitsGrid(belief, planner.Best(), 0.0));

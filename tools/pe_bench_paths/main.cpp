@@ -6,7 +6,7 @@
 // optimum. Prints a table and, as the last line, a JSON summary.
 //
 //   pe_bench_paths [--cycles N] [--population N] [--seed N] [--arena maps/arena.yaml]
-//                  [--random-maps N]
+//                  [--random-maps N] [--dump-dir DIR]
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -48,6 +48,49 @@ struct Row {
   double plan_s = 0;
 };
 
+// A picture of one run for eyes (PPM, 1 pixel per cell, y up): obstacles black, the inflated band
+// grey, the other paths of the population light blue, the optimum green, our best red.
+void DumpRun(const std::string& file, const ClearanceMap& map, const Planner& planner,
+             const std::vector<Vec2>& optimum) {
+  const int w = map.width(), h = map.height();
+  std::vector<unsigned char> rgb(static_cast<std::size_t>(w) * h * 3, 255);
+  const auto put = [&](int x, int y, unsigned char r, unsigned char g, unsigned char b) {
+    if (x < 0 || y < 0 || x >= w || y >= h) return;
+    const std::size_t i = (static_cast<std::size_t>(h - 1 - y) * w + x) * 3;
+    rgb[i] = r;
+    rgb[i + 1] = g;
+    rgb[i + 2] = b;
+  };
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (map.Occupied(x, y)) {
+        put(x, y, 0, 0, 0);
+      } else if (map.BandBlocked(x, y)) {
+        put(x, y, 200, 200, 200);
+      }
+    }
+  }
+  const auto line = [&](const Vec2& a, const Vec2& b, unsigned char r, unsigned char g,
+                        unsigned char bl) {
+    const int n = 2 + static_cast<int>((b - a).norm() / map.resolution_m() * 2);
+    for (int i = 0; i <= n; ++i) {
+      const pe::CellIndex c = map.WorldToCell(a + (b - a) * (static_cast<double>(i) / n));
+      put(c.x, c.y, r, g, bl);
+    }
+  };
+  for (const Path& p : planner.population()) {
+    for (int i = 0; i + 1 < p.size; ++i) line(p.knots[i], p.knots[i + 1], 150, 180, 255);
+  }
+  for (std::size_t i = 0; i + 1 < optimum.size(); ++i) line(optimum[i], optimum[i + 1], 0, 170, 0);
+  const Path& best = planner.Best();
+  for (int i = 0; i + 1 < best.size; ++i) line(best.knots[i], best.knots[i + 1], 230, 0, 0);
+  std::FILE* f = std::fopen(file.c_str(), "wb");
+  if (!f) throw pe::InputError("--dump-dir: cannot write " + file);
+  std::fprintf(f, "P6\n%d %d\n255\n", w, h);
+  std::fwrite(rgb.data(), 1, rgb.size(), f);
+  std::fclose(f);
+}
+
 pe::CellIndex Snap(const pe::OccupancyGrid& g, const Vec2& p) { return g.WorldToCell(p); }
 
 double BandInches(const pe::TriangleShape& robot, const PlannerSettings& s) {
@@ -73,6 +116,8 @@ int main(int argc, char** argv) {
   app.add_option("--random-maps", random_maps, "seeded random obstacle fields (seeds 1..N)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
+  std::string dump_dir;
+  app.add_option("--dump-dir", dump_dir, "write a PPM picture of every run into this folder");
   app.add_option("--arena", arena, "arena map YAML ('' to skip)")->capture_default_str();
   try {
     app.parse(argc, argv);
@@ -120,6 +165,10 @@ int main(int argc, char** argv) {
         const auto astar = AStar8(planner.clearance(), sc, gc);
         const auto opt = VisibilityGraphShortest(planner.clearance(), planner.checker(), sc, gc);
         constexpr double kIn = pe::kMetresPerInch;
+        if (!dump_dir.empty()) {
+          DumpRun(dump_dir + "/" + m.name + "_" + pr.name + ".ppm", planner.clearance(), planner,
+                  opt ? opt->points : std::vector<Vec2>{});
+        }
         if (!astar || !opt) {
           ++unreachable;
           std::printf("%-9s %-9s %10s %10s %10.1f %8s %8s %6d %9d\n", m.name.c_str(), pr.name,
