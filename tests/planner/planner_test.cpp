@@ -223,7 +223,9 @@ TEST(Planner, NotifiedObstaclesReachThePopulationAtOnce) {
   int colliding = 0;
   for (const Path& p : planner.population()) {
     colliding += p.collides;
-    if (!p.collides) EXPECT_FALSE(PathHitsGrid(belief, p, 0.0));
+    if (!p.collides) {
+      EXPECT_FALSE(PathHitsGrid(belief, p, 0.0));
+    }
   }
   EXPECT_GT(colliding, 0);
   EXPECT_FALSE(planner.BestFeasible() && planner.Best().length_m == before.length_m);
