@@ -24,7 +24,10 @@ if(PE_WERROR)
   add_compile_options(-Werror)
 endif()
 if(PE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  # No vptr check: LCM 1.3.1's member-function subscriptions (used by the agent's driver and the
+  # tests' listeners) fail it inside LCM's own header (see lcm_bridge.cpp).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
