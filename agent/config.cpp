@@ -113,6 +113,8 @@ AgentConfig FromView(const YamlView& root) {
     c.planner.flee_weight = p.Double("flee_weight", 0.0, 100.0, c.planner.flee_weight);
     c.planner.unreachable_after_s =
         p.Double("unreachable_after_s", kTiny, 600.0, c.planner.unreachable_after_s);
+    c.planner.clearance_margin_m =
+        p.Double("clearance_margin_m", 0.0, 0.2, c.planner.clearance_margin_m);
   }
   if (root.Has("control")) {
     const YamlView k = root.Child("control");
@@ -245,6 +247,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "budget" << YAML::Value << BudgetName(c.planner.budget);
   out << YAML::Key << "flee_weight" << YAML::Value << c.planner.flee_weight;
   out << YAML::Key << "unreachable_after_s" << YAML::Value << c.planner.unreachable_after_s;
+  out << YAML::Key << "clearance_margin_m" << YAML::Value << c.planner.clearance_margin_m;
   out << YAML::EndMap;
 
   out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;

@@ -36,6 +36,8 @@
 //     flee_weight: 2.0               flee: F gets -flee_weight x (apex arc at the first knots)
 //                                    [m per m of arc], [0, 100] (DESIGN.md section 10)
 //     unreachable_after_s: 3         best path colliding this long: goal unreachable, (0, 600]
+//     clearance_margin_m: 0.05       room kept beyond the robot's swept footprint [m], [0, 0.2]:
+//                                    path following cuts corners by about this much
 //   control:
 //     lookahead_m: 0.6096            pure-pursuit carrot distance [m], (0, 10]
 //     stuck_window_s: 3              stuck: moved less than stuck_distance_m in this window
@@ -128,6 +130,7 @@ struct PlannerConfig {
   PlannerBudget budget = PlannerBudget::kCycles;
   double flee_weight = 2.0;
   double unreachable_after_s = 3.0;
+  double clearance_margin_m = 0.05;
 };
 
 struct BehaviourConfig {

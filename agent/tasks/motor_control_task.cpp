@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "agent/reactive/obstacle_avoidance.hpp"
 #include "agent/reactive/pure_pursuit.hpp"
@@ -53,6 +54,7 @@ Twist MotorControlTask::RandomWalk(const AgentState& state) {
 void MotorControlTask::Run(AgentState& state) {
   const BehaviourDecision& b = state.behaviour;
   WheelSpeeds desired;
+  std::optional<WheelSpeeds> intent;  // path following before the slew limit
   bool following = false;
   if (b.open_loop) {
     desired = ClampKeepTurn(*b.open_loop);
@@ -62,6 +64,7 @@ void MotorControlTask::Run(AgentState& state) {
     Twist t = state.path && !state.path->knots.empty()
                   ? PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_)
                   : PurePursuit(state.pose, {*b.goal}, lookahead_m_, geometry_);
+    intent = TwistToWheels(t, geometry_);
     if (have_last_turn_) {
       // Slew-limit the turn rate from the last command actually sent; forward speed is scaled
       // with it so the arc's curvature stays the one pure pursuit asked for.
@@ -104,7 +107,9 @@ void MotorControlTask::Run(AgentState& state) {
 
   // Trying to move: any wheel commanded, turning in place included (pure pursuit spinning towards
   // the goal while Algorithm 2 turns it back away is a livelock the random walk must break).
-  const bool trying = std::abs(desired.left) + std::abs(desired.right) > 0.05;
+  // The intent counts, not the slew-limited command: a limited spin must still look like trying.
+  const WheelSpeeds& want = intent ? *intent : desired;
+  const bool trying = std::abs(want.left) + std::abs(want.right) > 0.05;
   state.stuck = stuck_.Update(state.now_s, state.pose.position(), trying);
 }
 

@@ -15,6 +15,7 @@ constexpr std::uint64_t kSeedSalt = 0x706c616e6e6572ULL;
 planner::PlannerSettings PlannerSettingsFor(const AgentConfig& config) {
   planner::PlannerSettings s;
   s.population = config.planner.population;
+  s.clearance_margin_m = config.planner.clearance_margin_m;
   return s;
 }
 
