@@ -41,7 +41,7 @@ struct PlannerSettings {
   // obstacles. A child replaces the worst of its own niche, so other ways round are not crowded
   // out; a feasible child of a new way round takes the slot of a path that a better one of its
   // niche makes redundant. 0 switches niching off (replace the global worst).
-  double niche_radius_m = 0.5;  // [0, 20]
+  double niche_radius_m = 1.0;  // [0, 20]
 
   // Following the robot and switching paths.
   double knot_reached_m = 0.1;      // [0, 5] a knot this close to the robot is dropped

@@ -116,6 +116,8 @@ int main(int argc, char** argv) {
   app.add_option("--random-maps", random_maps, "seeded random obstacle fields (seeds 1..N)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();
+  bool op_stats = false;
+  app.add_flag("--op-stats", op_stats, "print each run's operator uses and improvements");
   std::string dump_dir;
   app.add_option("--dump-dir", dump_dir, "write a PPM picture of every run into this folder");
   app.add_option("--arena", arena, "arena map YAML ('' to skip)")->capture_default_str();
@@ -161,6 +163,18 @@ int main(int argc, char** argv) {
         planner.RunCycles(m.grid, cycles);
         const double plan_s =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        if (op_stats) {
+          const PlannerStats st = planner.stats();
+          std::printf("#   ops:");
+          for (int k = 0; k < kOpCount; ++k) {
+            std::printf(" %s %llu/%llu", OpName(static_cast<Op>(k)),
+                        static_cast<unsigned long long>(st.op_improvements[k]),
+                        static_cast<unsigned long long>(st.op_uses[k]));
+          }
+          std::printf("; niche %llu, novel %llu\n",
+                      static_cast<unsigned long long>(st.niche_replacements),
+                      static_cast<unsigned long long>(st.novel_replacements));
+        }
         // The references use the planner's own inflated grid and line-of-sight test.
         const auto astar = AStar8(planner.clearance(), sc, gc);
         const auto opt = VisibilityGraphShortest(planner.clearance(), planner.checker(), sc, gc);
