@@ -78,7 +78,9 @@ std::optional<Vec2> SightingNow(const BehaviourInput& in, RobotClass wanted) {
   return std::nullopt;
 }
 
-PursuerAdapter::PursuerAdapter(const AgentConfig& config) : layer_(PursuerSettingsFor(config)) {}
+PursuerAdapter::PursuerAdapter(const AgentConfig& config)
+    : layer_(PursuerSettingsFor(config)),
+      approach_m_(config.footprint.length_m + config.range_sensors[kRangeLeft].max_m) {}
 
 std::vector<std::string> PursuerAdapter::ModeNames() const {
   return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
@@ -94,6 +96,13 @@ BehaviourDecision PursuerAdapter::Decide(const BehaviourInput& in) {
                                       in.target_unreachable};
   const behaviour::BehaviourOutput out = layer_.Step(bin);
   BehaviourDecision d = ToDecision(out);
+  // Final approach: the range sensors cannot tell the evader from a wall, and Algorithm 2 would
+  // turn the pursuer away from the robot it is about to touch (seen: an evader parked in a
+  // corner never caught).
+  if (bin.other_seen && out.mode == static_cast<int>(behaviour::PursuerMode::kPursue) &&
+      (*bin.other_seen - in.pose.position()).norm() < approach_m_) {
+    d.avoid_obstacles = false;
+  }
   if (out.prediction) {
     const behaviour::Prediction& p = *out.prediction;
     d.prediction = p.point;

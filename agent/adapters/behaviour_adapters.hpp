@@ -31,6 +31,7 @@ class PursuerAdapter : public Behaviour {
 
  private:
   behaviour::PursuerBehaviour layer_;
+  double approach_m_;  // closer than this to the evader in sight: no Algorithm 2
 };
 
 class EvaderAdapter : public Behaviour {
