@@ -101,6 +101,11 @@ class Evaluator {
   };
   const Counters& counters() const { return counters_; }
 
+  // The footprint checks, through the same caches (operators use these, so that the child's
+  // evaluation finds the segments they looked at already done).
+  FootprintChecker::Hits SegmentCollisions(const Vec2& a, const Vec2& b);
+  bool SegmentFree(const Vec2& a, const Vec2& b) { return SegmentCollisions(a, b).runs == 0; }
+
  private:
   static constexpr int kCacheBits = 13;
   struct SegmentEntry {
@@ -113,7 +118,6 @@ class Evaluator {
     std::uint64_t version = 0;
     bool free = false;
   };
-  FootprintChecker::Hits SegmentCollisions(const Vec2& a, const Vec2& b);
   bool TurnFree(const Vec2& p, double h_in, double h_out);
   double TurnDeficit(const Vec2& p) const;
 

@@ -4,7 +4,17 @@
 #include <cmath>
 #include <utility>
 
+#include "agent/planner/evaluation.hpp"
+
 namespace pe::planner {
+
+bool OperatorContext::SegmentFree(const Vec2& a, const Vec2& b) const {
+  return evaluator ? evaluator->SegmentFree(a, b) : checker->SegmentFree(a, b);
+}
+
+FootprintChecker::Hits OperatorContext::SegmentCollisions(const Vec2& a, const Vec2& b) const {
+  return evaluator ? evaluator->SegmentCollisions(a, b) : checker->SegmentCollisions(a, b);
+}
 
 const char* OpName(Op op) {
   switch (op) {
@@ -130,10 +140,10 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
   const int moved = progressive ? FindKnot(path, m.anchor + m.distance_m * m.direction, 1e-6) : -1;
   const Vec2 from = moved >= 0 ? path.knots[moved - 1] : a;
   const Vec2 to = moved >= 0 ? path.knots[moved + 1] : b;
-  const FootprintChecker::Hits before =
-      moved >= 0 ? Sum(ctx.checker->SegmentCollisions(from, path.knots[moved]),
-                       ctx.checker->SegmentCollisions(path.knots[moved], to))
-                 : ctx.checker->SegmentCollisions(a, b);
+  const FootprintChecker::Hits before = moved >= 0
+                                            ? Sum(ctx.SegmentCollisions(from, path.knots[moved]),
+                                                  ctx.SegmentCollisions(path.knots[moved], to))
+                                            : ctx.SegmentCollisions(a, b);
   long best_score = static_cast<long>(before.runs) * 100000 + before.cells;
   Vec2 best_q = Vec2::Zero();
   Vec2 best_dir = Vec2::Zero();
@@ -147,12 +157,12 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
       const Vec2 q = anchor + dist * sides[k];
       if (q != ctx.Clamp(q)) break;
       if (ctx.map->ClearanceLowerBound(q) < need) continue;
-      const FootprintChecker::Hits h1 = ctx.checker->SegmentCollisions(from, q);
+      const FootprintChecker::Hits h1 = ctx.SegmentCollisions(from, q);
       const long score1 = static_cast<long>(h1.runs) * 100000 + h1.cells;
       if (score1 >= best_score && !(progressive && h1.runs == 0 && fallback_dist < 0)) {
         continue;  // cannot win
       }
-      const FootprintChecker::Hits h2 = ctx.checker->SegmentCollisions(q, to);
+      const FootprintChecker::Hits h2 = ctx.SegmentCollisions(q, to);
       const long score = static_cast<long>(h1.runs + h2.runs) * 100000 + h1.cells + h2.cells;
       if (score < best_score) {
         best_score = score;
@@ -274,7 +284,7 @@ void RepairPasses(Path& path, const OperatorContext& ctx, int passes) {
   for (int pass = 0; pass < passes; ++pass) {
     int seg = -1;
     for (int i = 0; i + 1 < path.size && seg < 0; ++i) {
-      if (!ctx.checker->SegmentFree(path.knots[i], path.knots[i + 1])) seg = i;
+      if (!ctx.SegmentFree(path.knots[i], path.knots[i + 1])) seg = i;
     }
     if (seg < 0) break;
     if (!first) path.repair = {};
@@ -328,10 +338,10 @@ bool FreshPath(Path& path, const OperatorContext& ctx) {
 
 bool TightenKnot(Path& path, const OperatorContext& ctx) {
   if (path.collides || path.size <= 2) return false;
-  const FootprintChecker& check = *ctx.checker;
+  const FootprintChecker& check = *ctx.checker;  // turns; segments through ctx (cached)
   const int j = UniformInt(*ctx.rng, 1, path.size - 2);
   const Vec2 a = path.knots[j - 1], p = path.knots[j], b = path.knots[j + 1];
-  if (check.SegmentFree(a, b)) {
+  if (ctx.SegmentFree(a, b)) {
     RemoveAt(path, j);
     return true;
   }
@@ -344,7 +354,7 @@ bool TightenKnot(Path& path, const OperatorContext& ctx) {
   double t = 0.5;
   for (int k = 0; k < 4; ++k, t *= 0.5) {
     const Vec2 q = p + t * (foot - p);
-    if (!check.SegmentFree(a, q) || !check.SegmentFree(q, b)) continue;
+    if (!ctx.SegmentFree(a, q) || !ctx.SegmentFree(q, b)) continue;
     const double h1 = std::atan2(q.y() - a.y(), q.x() - a.x());
     const double h2 = std::atan2(b.y() - q.y(), b.x() - q.x());
     if (!check.TurnFree(q, h1, h2)) continue;
@@ -393,13 +403,14 @@ bool FlipKnot(Path& path, const OperatorContext& ctx) {
 }
 
 bool Shortcut(Path& path, const OperatorContext& ctx) {
+  // Dropping one knot at a time keeps this O(knots) segment checks.
   bool dropped = false;
-  for (int i = 0; i + 2 < path.size; ++i) {
-    for (int k = path.size - 1; k > i + 1; --k) {
-      if (!ctx.checker->SegmentFree(path.knots[i], path.knots[k])) continue;
-      for (int n = k - i - 1; n > 0; --n) RemoveAt(path, i + 1);
+  for (int i = 0; i + 2 < path.size;) {
+    if (ctx.SegmentFree(path.knots[i], path.knots[i + 2])) {
+      RemoveAt(path, i + 1);
       dropped = true;
-      break;
+    } else {
+      ++i;
     }
   }
   return dropped;

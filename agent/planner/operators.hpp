@@ -14,6 +14,8 @@
 
 namespace pe::planner {
 
+class Evaluator;
+
 enum class Op : int {
   kInsert = 0,
   kDelete,
@@ -37,6 +39,11 @@ struct OperatorContext {
   Vec2 lo;  // interior knots stay in [lo, hi]
   Vec2 hi;
   std::mt19937_64* rng;
+  // Optional: segment checks go through its cache (the planner sets it; tests may leave it out).
+  Evaluator* evaluator = nullptr;
+
+  bool SegmentFree(const Vec2& a, const Vec2& b) const;
+  FootprintChecker::Hits SegmentCollisions(const Vec2& a, const Vec2& b) const;
 
   Vec2 Clamp(const Vec2& p) const { return p.cwiseMax(lo).cwiseMin(hi); }
 };
@@ -81,7 +88,7 @@ bool TightenKnot(Path& path, const OperatorContext& ctx);
 // of its neighbours, through the blocked cells) to the first spot beyond it where it can turn,
 // then the path is repaired and shortcut. Returns false when there is no obstacle to cross.
 bool FlipKnot(Path& path, const OperatorContext& ctx);
-// Greedy shortcut: from each knot, straight to the farthest later knot in free sight (segments
+// Shortcut: walking along the path, drops every knot whose neighbours see each other (segments
 // only; turns are left to the evaluation). Returns true when a knot was dropped.
 bool Shortcut(Path& path, const OperatorContext& ctx);
 // One-point crossover: child = a's knots before a random cut + b's knots from a random cut on.

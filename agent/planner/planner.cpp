@@ -54,7 +54,7 @@ Planner::Planner(const PlannerSettings& settings, const TriangleShape& robot, st
       evaluator_(robot, checker_, clearance_),
       evaluation_(settings.collision_weight, settings.arc_weight, settings.penetration_weight,
                   settings.flee_knots),
-      ctx_{&settings_, &checker_, &clearance_, Vec2::Zero(), Vec2::Zero(), &rng_} {
+      ctx_{&settings_, &checker_, &clearance_, Vec2::Zero(), Vec2::Zero(), &rng_, &evaluator_} {
   credit_.fill(0.5);
 }
 

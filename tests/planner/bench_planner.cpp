@@ -54,10 +54,14 @@ void BM_PlanningCycles(benchmark::State& state) {
   state.counters["best_feasible"] = planner.BestFeasible();
   state.counters["best_length_in"] = planner.Best().length_m / kIn;
 }
-BENCHMARK(BM_PlanningCycles<ArenaMap>)->Name("BM_PlanningCycles/arena")->Arg(16)->Unit(
-    benchmark::kMicrosecond);
-BENCHMARK(BM_PlanningCycles<RandomMap>)->Name("BM_PlanningCycles/random7")->Arg(16)->Unit(
-    benchmark::kMicrosecond);
+BENCHMARK(BM_PlanningCycles<ArenaMap>)
+    ->Name("BM_PlanningCycles/arena")
+    ->Arg(16)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PlanningCycles<RandomMap>)
+    ->Name("BM_PlanningCycles/random7")
+    ->Arg(16)
+    ->Unit(benchmark::kMicrosecond);
 
 // A whole tick as the firmware runs it: a few new occupied cells, the start moves along the best
 // path, then 25 cycles. Includes re-evaluating the population after each map change.

@@ -228,5 +228,78 @@ TEST(Operators, RepairOfABlockedTurnMovesTheKnotUphill) {
   EXPECT_EQ(p.first_blocked_turn, -1);
 }
 
+TEST(Operators, TightenPullsACornerTowardsTheChordAndKeepsThePathFree) {
+  OccupancyGrid g = test::FreeMap();
+  test::FillBox(g, 2.4, 1.5, 2.6, 2.6);  // the path bends over this wall, far too high
+  World w(g);
+  const Path p = w.Make({{1.0, 2.0}, {2.5, 4.0}, {4.0, 2.0}});
+  ASSERT_FALSE(p.collides);
+  Path c = p;
+  int moved = 0;
+  for (int t = 0; t < 20; ++t) {
+    if (!TightenKnot(c, w.ctx)) continue;
+    ExpectEndsAndBounds(p, c, w.ctx);
+    w.evaluator.Evaluate(c, 0.0, w.eval);
+    ASSERT_FALSE(c.collides);
+    ++moved;
+  }
+  EXPECT_GT(moved, 0);
+  ASSERT_EQ(c.size, 3);  // the wall is still in the way: the corner stays
+  // Pulled down close to the wall's top (2.6 m + the turn radius of ~0.3 m), well below 4 m.
+  EXPECT_LT(c.knots[1].y(), 3.3);
+  EXPECT_GT(c.knots[1].y(), 2.6);
+  EXPECT_LT(c.length_m, p.length_m - 1.0);
+}
+
+TEST(Operators, TightenDropsAKnotWhoseNeighboursSeeEachOther) {
+  World w(test::FreeMap());
+  const Path p = w.Make({{1.0, 1.0}, {2.0, 3.0}, {3.0, 1.0}});
+  Path c = p;
+  ASSERT_TRUE(TightenKnot(c, w.ctx));
+  EXPECT_EQ(c.size, 2);
+  Path colliding = p;
+  colliding.collides = true;
+  EXPECT_FALSE(TightenKnot(colliding, w.ctx));  // only feasible paths are tightened
+}
+
+TEST(Operators, FlipCarriesACornerAcrossItsObstacleToTheOtherWayRound) {
+  OccupancyGrid g = test::FreeMap();
+  test::FillBox(g, 2.2, 2.2, 2.8, 2.8);  // a box; the path goes over it
+  World w(g);
+  const Path p = w.Make({{1.0, 2.5}, {2.5, 3.4}, {4.0, 2.5}});
+  ASSERT_FALSE(p.collides);
+  Path c = p;
+  ASSERT_TRUE(FlipKnot(c, w.ctx));
+  ExpectEndsAndBounds(p, c, w.ctx);
+  w.evaluator.Evaluate(c, 0.0, w.eval);
+  EXPECT_FALSE(c.collides);
+  // Now under the box: some knot below its bottom edge, none above its top.
+  double min_y = 10.0, max_y = 0.0;
+  for (int i = 1; i + 1 < c.size; ++i) {
+    min_y = std::min(min_y, c.knots[i].y());
+    max_y = std::max(max_y, c.knots[i].y());
+  }
+  EXPECT_LT(min_y, 2.2);
+  EXPECT_LT(max_y, 2.8);
+  // Nothing to cross on a free map.
+  World free_world(test::FreeMap());
+  Path straight = free_world.Make({{1.0, 2.5}, {2.5, 3.4}, {4.0, 2.5}});
+  EXPECT_FALSE(FlipKnot(straight, free_world.ctx));
+}
+
+TEST(Operators, ShortcutDropsKnotsThatAreNotNeeded) {
+  OccupancyGrid g = test::FreeMap();
+  test::FillBox(g, 2.4, 1.0, 2.6, 2.6);
+  World w(g);
+  // A zig-zag over the wall: only the knot that clears the wall is needed.
+  Path p = w.Make({{1.0, 2.0}, {1.5, 3.5}, {2.0, 1.0}, {2.5, 3.2}, {3.0, 1.2}, {4.0, 2.0}});
+  ASSERT_TRUE(Shortcut(p, w.ctx));
+  w.evaluator.Evaluate(p, 0.0, w.eval);
+  EXPECT_FALSE(w.checker.SegmentFree(p.knots[0], p.goal()));
+  for (int i = 0; i + 1 < p.size; ++i)
+    EXPECT_TRUE(w.checker.SegmentFree(p.knots[i], p.knots[i + 1]));
+  EXPECT_LE(p.size, 4);
+}
+
 }  // namespace
 }  // namespace pe::planner

@@ -255,5 +255,49 @@ TEST(Planner, BadSettingsAreReportedByName) {
   }
 }
 
+// A box in the middle of the way with two nearly equal ways round: the population must keep both
+// (niches), not converge on one.
+TEST(Planner, KeepsBothWaysRoundAnObstacle) {
+  OccupancyGrid g = test::FreeMap(250);
+  test::FillBox(g, 2.8, 2.0, 3.5, 4.35);  // a little below the middle: below is slightly shorter
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Planner planner(PlannerSettings{}, TriangleShape{}, seed);
+    planner.SetStart({1.0, 3.2, 0.0});
+    planner.SetGoal({5.5, 3.2});
+    planner.RunCycles(g, 5000);
+    ASSERT_TRUE(planner.BestFeasible());
+    int above = 0, below = 0;
+    for (const Path& p : planner.population()) {
+      if (p.collides) continue;
+      bool up = false, down = false;
+      for (int i = 1; i + 1 < p.size; ++i) {
+        up |= p.knots[i].y() > 4.35;
+        down |= p.knots[i].y() < 2.0;
+      }
+      above += up && !down;
+      below += down && !up;
+    }
+    EXPECT_GT(above, 0) << "seed " << seed;
+    EXPECT_GT(below, 0) << "seed " << seed;
+  }
+}
+
+// A long wall from the bottom edge to near the top, with the goal behind it: repair and flips must
+// find the way over its end.
+TEST(Planner, FindsTheWayRoundALongWall) {
+  OccupancyGrid g = test::FreeMap(250);
+  test::FillBox(g, 3.0, 0.0, 3.2, 5.3);
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    Planner planner(PlannerSettings{}, TriangleShape{}, seed);
+    planner.SetStart({1.0, 1.0, 0.0});
+    planner.SetGoal({5.3, 1.0});
+    planner.RunCycles(g, 5000);
+    ASSERT_TRUE(planner.BestFeasible()) << "seed " << seed;
+    EXPECT_FALSE(PathHitsGrid(g, planner.Best(), 0.0));
+    // Over the wall's end at 5.3 m and back: about 2 * hypot(2.1, 4.6) = 10.1 m.
+    EXPECT_LT(planner.Best().length_m, 10.8) << "seed " << seed;
+  }
+}
+
 }  // namespace
 }  // namespace pe::planner
