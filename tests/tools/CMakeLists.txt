@@ -1,0 +1,10 @@
+# Tests of the log tools and the viewer: pe_logtools/pe_viewlib in-process, and the real pe_log and
+# pe_view commands on logs recorded by pe_run.
+pe_add_gtest(test_tools_logs episode_log_test.cpp bad_input_test.cpp
+  LIBS pe_logtools pe_test_support)
+add_dependencies(test_tools_logs pe_log pe_view)
+
+pe_add_gtest(test_tools_episode recorded_episode_test.cpp
+  LIBS pe_viewlib pe_test_support nlohmann_json::nlohmann_json opencv::imgcodecs opencv::videoio
+  LABELS integration TIMEOUT 600)
+add_dependencies(test_tools_episode pe_log pe_view pe_run pe_sim pe_agent)
