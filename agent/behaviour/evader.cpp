@@ -70,8 +70,7 @@ void EvaderBehaviour::UpdateHidingPoint(const BehaviourInput& in) {
   const VisibilityField& field = fields_.field();
   const SeedSettings& ss = settings_.seeds;
   const Vec2 here = in.pose.position();
-  const ReachableSet reach(field, here, ss.passage_clearance_m, ss.start_radius_m);
-  const SeedCandidates cands(field, reach, ss.seed_clearance_m);
+  const SeedCandidates& cands = candidates_.Update(field, here, ss);
   bool need = !hide_ || in.target_unreachable || !cands.Contains(*hide_);
   if (!need && map_changed) {
     const double score = field.Score(*hide_, ss.rays, ss.max_range_m);

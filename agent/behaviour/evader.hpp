@@ -67,6 +67,7 @@ class EvaderBehaviour {
   ModeClock clock_;
   RateLimit rechoose_;
   FieldCache fields_;
+  CandidateCache candidates_;
   EvaderMode mode_ = EvaderMode::kGoToGoal;
   EvaderMode mode_before_walk_ = EvaderMode::kGoToGoal;
   double last_seen_s_ = -1.0;

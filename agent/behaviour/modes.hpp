@@ -65,6 +65,26 @@ class FieldCache {
   bool built_ = false;
 };
 
+// The reachable set and seed candidates for the latest field, recomputed only when the field
+// changed or the robot is no longer inside the cached reachable set (a re-choose on an unchanged
+// map then costs only the scoring).
+class CandidateCache {
+ public:
+  // The candidates for a robot at `start` on `field` (which must outlive the cache's use of it).
+  const SeedCandidates& Update(const VisibilityField& field, const Vec2& start,
+                               const SeedSettings& settings);
+  // How many times the candidates were recomputed; for tests and benchmarks.
+  int recomputed() const { return recomputed_; }
+
+ private:
+  std::optional<ReachableSet> reach_;
+  std::optional<SeedCandidates> cands_;
+  const VisibilityField* field_ = nullptr;
+  std::uint64_t fingerprint_ = 0;
+  bool from_own_cell_ = false;  // the fill started at the robot's own cell (not a tight start)
+  int recomputed_ = 0;
+};
+
 // A rate limit on the passed-in clock: Ready() at most once per period.
 class RateLimit {
  public:

@@ -88,8 +88,7 @@ void PursuerBehaviour::UpdateSeed(const BehaviourInput& in) {
   const bool map_changed = fields_.Update(in.belief);
   const VisibilityField& field = fields_.field();
   const SeedSettings& ss = settings_.seeds;
-  const ReachableSet reach(field, in.pose.position(), ss.passage_clearance_m, ss.start_radius_m);
-  const SeedCandidates cands(field, reach, ss.seed_clearance_m);
+  const SeedCandidates& cands = candidates_.Update(field, in.pose.position(), ss);
 
   bool need = !have_seed_ || in.target_unreachable;
   if (have_seed_ && mode_ == PursuerMode::kExplore &&

@@ -74,6 +74,7 @@ class PursuerBehaviour {
   ModeClock clock_;
   RateLimit rechoose_;
   FieldCache fields_;
+  CandidateCache candidates_;
   SightingTrack track_;
   PursuerMode mode_ = PursuerMode::kExplore;
   PursuerMode mode_before_walk_ = PursuerMode::kExplore;

@@ -4,6 +4,7 @@
 #include <array>
 #include <cassert>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 namespace pe::behaviour {
@@ -11,17 +12,33 @@ namespace pe::behaviour {
 namespace {
 
 constexpr double kSqrt2 = 1.41421356237309515;
-// Step margin: sqrt(2) plus room for the float rounding of the stored distances.
-constexpr double kStepMargin = kSqrt2 + 1e-3;
-// Safe step codes: 0 = blocking cell; k >= 1: from anywhere in the cell a step of
-// (k - 1) / kCodesPerCell cells meets no blocking cell (capped at 254 / kCodesPerCell).
+// Step margin: sqrt(2) plus room for the float rounding of the stored distances and for the
+// incremental update's 8-neighbour propagation (see AddBlocked).
+constexpr double kStepMargin = kSqrt2 + 0.05;
+// Safe step codes: 0 = blocking cell; k >= 1: from anywhere in the cell a step of StepCells(k)
+// cells meets no blocking cell. Quarter cells up to 32 cells, half cells beyond, up to 95.5.
 constexpr std::uint8_t kBlockedCode = 0;
-constexpr double kCodesPerCell = 4.0;
-double StepCells(std::uint8_t code) { return (code - 1) * (1.0 / kCodesPerCell); }
-// Sphere tracing takes a step when it is at least 1 cell long, and goes back to it from
-// cell-by-cell traversal when a cell allows 2 cells.
-constexpr std::uint8_t kMinSphereCode = static_cast<std::uint8_t>(1 + 1 * kCodesPerCell);
-constexpr std::uint8_t kLeaveDdaCode = static_cast<std::uint8_t>(1 + 2 * kCodesPerCell);
+constexpr double kFineCells = 32.0;
+constexpr int kFineCodes = 129;  // codes 1..129: (k - 1) / 4
+constexpr double StepCellsOf(int code) {
+  return code <= kFineCodes ? (code - 1) * 0.25 : kFineCells + (code - kFineCodes) * 0.5;
+}
+std::uint8_t CodeOf(double safe_cells) {
+  if (safe_cells < kFineCells) return static_cast<std::uint8_t>(1 + std::floor(safe_cells * 4.0));
+  return static_cast<std::uint8_t>(
+      std::min(255.0, kFineCodes + std::floor((safe_cells - kFineCells) * 2.0)));
+}
+// Distances are kept exact up to this many cells and clamped to it beyond: every use (step codes,
+// clearances) needs no more, and the incremental update only has to reach this far.
+constexpr float kDistCapCells = static_cast<float>(StepCellsOf(255) + kStepMargin + 0.5);
+
+struct StepTable {
+  std::array<double, 256> cells{};
+  constexpr StepTable() {
+    for (int k = 1; k < 256; ++k) cells[static_cast<std::size_t>(k)] = StepCellsOf(k);
+  }
+};
+constexpr StepTable kStepTable;
 
 // One-dimensional squared distance transform of f into d (Felzenszwalb & Huttenlocher 2012).
 void Edt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
@@ -76,20 +93,33 @@ std::vector<Vec2> RayDirections(int rays) {
   return dirs;
 }
 
+namespace {
+
+std::uint64_t SplitMix64(std::uint64_t x) {
+  x += 0x9e3779b97f4a7c15ull;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+  return x ^ (x >> 31);
+}
+// The fingerprint is a sum over occupied cells, so that adding cells updates it in place.
+std::uint64_t CellHash(std::size_t index) { return SplitMix64(static_cast<std::uint64_t>(index)); }
+std::uint64_t SizeHash(int width, int height) {
+  return SplitMix64((static_cast<std::uint64_t>(width) << 32) ^ static_cast<std::uint64_t>(height) ^
+                    0x5eedull << 56);
+}
+
+std::uint8_t CodeFromDistance(float dist_cells) {
+  if (dist_cells == 0.0f) return kBlockedCode;
+  return CodeOf(std::max(0.0, static_cast<double>(dist_cells) - kStepMargin));
+}
+
+}  // namespace
+
 std::uint64_t OccupancyFingerprint(const OccupancyGrid& belief) {
-  // FNV-1a over the indices of occupied cells, plus the size.
-  std::uint64_t h = 1469598103934665603ull;
-  const auto mix = [&h](std::uint64_t v) {
-    for (int b = 0; b < 8; ++b) {
-      h ^= (v >> (8 * b)) & 0xffu;
-      h *= 1099511628211ull;
-    }
-  };
-  mix(static_cast<std::uint64_t>(belief.width()));
-  mix(static_cast<std::uint64_t>(belief.height()));
+  std::uint64_t h = SizeHash(belief.width(), belief.height());
   const auto& cells = belief.cells();
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    if (cells[i] == Cell::kOccupied) mix(i);
+    if (cells[i] == Cell::kOccupied) h += CellHash(i);
   }
   return h;
 }
@@ -132,79 +162,141 @@ void VisibilityField::Build(const OccupancyGrid& belief) {
     const std::size_t row = static_cast<std::size_t>(iy) * pw;
     for (int ix = 0; ix < pw; ++ix) f[ix] = sq[row + ix];
     Edt1d(f, d, v, z);
-    for (int ix = 0; ix < pw; ++ix) dist_[row + ix] = static_cast<float>(std::sqrt(d[ix]));
+    for (int ix = 0; ix < pw; ++ix) {
+      dist_[row + ix] = std::min(kDistCapCells, static_cast<float>(std::sqrt(d[ix])));
+    }
   }
   // Byte codes of the safe step for ray marching: small enough to stay in the cache.
   step_.resize(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (dist_[i] == 0.0f) {
-      step_[i] = kBlockedCode;
-      continue;
+  for (std::size_t i = 0; i < n; ++i) step_[i] = CodeFromDistance(dist_[i]);
+}
+
+void VisibilityField::AddBlocked(std::span<const CellIndex> cells) {
+  assert(!empty());
+  // Brushfire from the new cells: each queue entry carries the obstacle cell it spreads from, and
+  // a cell takes it when that is nearer than what it holds (distances only shrink). Only cells
+  // whose distance changes are visited, and none beyond the cap.
+  struct Item {
+    int x, y;    // padded cell
+    int ox, oy;  // padded obstacle cell
+  };
+  const int pw = width_ + 2;
+  std::vector<Item> queue;
+  queue.reserve(cells.size() * 16);
+  for (const CellIndex& c : cells) {
+    if (c.x < 0 || c.y < 0 || c.x >= width_ || c.y >= height_) continue;
+    const std::size_t i = static_cast<std::size_t>(c.y + 1) * pw + c.x + 1;
+    if (dist_[i] == 0.0f) continue;
+    dist_[i] = 0.0f;
+    step_[i] = kBlockedCode;
+    fingerprint_ += CellHash(static_cast<std::size_t>(c.y) * width_ + c.x);
+    queue.push_back({c.x + 1, c.y + 1, c.x + 1, c.y + 1});
+  }
+  // The blocking ring has distance 0, so the fill never leaves the padded grid.
+  for (std::size_t head = 0; head < queue.size(); ++head) {
+    const Item it = queue[head];
+    for (int ny = it.y - 1; ny <= it.y + 1; ++ny) {
+      for (int nx = it.x - 1; nx <= it.x + 1; ++nx) {
+        const int ddx = nx - it.ox;
+        const int ddy = ny - it.oy;
+        const float d = std::sqrt(static_cast<float>(ddx * ddx + ddy * ddy));
+        const std::size_t ni = static_cast<std::size_t>(ny) * pw + nx;
+        if (d < dist_[ni]) {
+          dist_[ni] = d;
+          step_[ni] = CodeFromDistance(d);
+          queue.push_back({nx, ny, it.ox, it.oy});
+        }
+      }
     }
-    const double safe = std::max(0.0, dist_[i] - kStepMargin);
-    step_[i] = static_cast<std::uint8_t>(std::min(255.0, 1.0 + std::floor(safe * kCodesPerCell)));
   }
 }
 
-namespace {
-
-// A point on a cell boundary belongs to the cell the ray enters (as in the exact traversal):
-// positions are shifted this far along the direction's signs before flooring [cells].
-constexpr double kBoundaryBias = 1e-9;
-
-// One ray being marched, in cells of the padded grid.
-struct Lane {
-  double t = 0.0;  // distance along the ray [cells]
-  double dx = 0.0, dy = 0.0;
-  double inv_x = 0.0, inv_y = 0.0;  // 1 / |dx|, 1 / |dy| (huge for 0)
-  bool pos_x = false, pos_y = false;
-  double bias_x = 0.0, bias_y = 0.0;  // +-kBoundaryBias, the sign of the direction
-};
-
-Lane MakeLane(const Vec2& dir) {
-  constexpr double kHuge = 1e300;
-  Lane l;
-  l.dx = dir.x();
-  l.dy = dir.y();
-  l.inv_x = l.dx != 0.0 ? 1.0 / std::abs(l.dx) : kHuge;
-  l.inv_y = l.dy != 0.0 ? 1.0 / std::abs(l.dy) : kHuge;
-  // A zero component keeps to the cell above / right of a grid line, as the exact traversal.
-  l.pos_x = l.dx >= 0.0;
-  l.pos_y = l.dy >= 0.0;
-  l.bias_x = l.pos_x ? kBoundaryBias : -kBoundaryBias;
-  l.bias_y = l.pos_y ? kBoundaryBias : -kBoundaryBias;
-  return l;
+bool VisibilityField::Update(const OccupancyGrid& belief) {
+  if (empty() || belief.width() != width_ || belief.height() != height_ ||
+      belief.resolution_m() != res_m_ || belief.origin() != origin_) {
+    Build(belief);
+    return true;
+  }
+  std::vector<CellIndex> added;
+  const std::vector<Cell>& cells = belief.cells();
+  for (int iy = 0; iy < height_; ++iy) {
+    const Cell* row = cells.data() + static_cast<std::size_t>(iy) * width_;
+    const float* drow = dist_.data() + static_cast<std::size_t>(iy + 1) * (width_ + 2) + 1;
+    for (int ix = 0; ix < width_; ++ix) {
+      const bool occupied = row[ix] == Cell::kOccupied;
+      if (occupied == (drow[ix] == 0.0f)) continue;
+      if (!occupied) {  // a cell was cleared: distances grow, which the brushfire cannot do
+        Build(belief);
+        return true;
+      }
+      added.push_back({ix, iy});
+    }
+  }
+  if (added.empty()) return false;
+  // Many new cells at once (the first frames, a big reveal): a rebuild is as cheap.
+  if (added.size() > kMaxIncrementalCells) {
+    Build(belief);
+    return true;
+  }
+  AddBlocked(added);
+  return true;
 }
 
-}  // namespace
+RayTable::RayTable(std::span<const Vec2> dirs) {
+  // A point on a cell boundary belongs to the cell the ray enters (as in the exact traversal):
+  // positions are shifted this far along the direction's signs before flooring [cells].
+  constexpr double kBoundaryBias = 1e-9;
+  constexpr double kHuge = 1e300;
+  rays_.reserve(dirs.size());
+  for (const Vec2& dir : dirs) {
+    RayConst r;
+    r.dx = dir.x();
+    r.dy = dir.y();
+    // A zero component keeps to the cell above / right of a grid line, as the exact traversal.
+    const bool pos_x = r.dx >= 0.0;
+    const bool pos_y = r.dy >= 0.0;
+    const double inv_x = r.dx != 0.0 ? 1.0 / std::abs(r.dx) : kHuge;
+    const double inv_y = r.dy != 0.0 ? 1.0 / std::abs(r.dy) : kHuge;
+    r.sinv_x = pos_x ? inv_x : -inv_x;
+    r.sinv_y = pos_y ? inv_y : -inv_y;
+    r.off_x = pos_x ? 1.0 : 0.0;
+    r.off_y = pos_y ? 1.0 : 0.0;
+    r.bias_x = pos_x ? kBoundaryBias : -kBoundaryBias;
+    r.bias_y = pos_y ? kBoundaryBias : -kBoundaryBias;
+    rays_.push_back(r);
+  }
+}
 
 // Ray marching: from the current point, step by the larger of two safe steps: the cell's
 // sphere-tracing bound (no blocking cell within it) and the distance to the cell's exit (the cell
 // itself is free). Near walls this is the exact cell-by-cell traversal, in the open it leaps.
 // The step is computed the same way every time, so several rays interleave without branches.
-template <int kLanes>
-void VisibilityField::March(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m,
-                            double* out) const {
+template <int kLanes, bool kBounded>
+bool VisibilityField::March(const Vec2& origin, const RayConst* rays, std::size_t n,
+                            double max_range_m, double* out, ScoreBounds bounds) const {
   const double inv_res = 1.0 / res_m_;
   const double gx = (origin.x() - origin_.x()) * inv_res + 1.0;
   const double gy = (origin.y() - origin_.y()) * inv_res + 1.0;
   const double max_t = max_range_m * inv_res;
   const std::size_t pw = static_cast<std::size_t>(width_) + 2;
-  const double pw_d = static_cast<double>(width_ + 2);
-  const double ph_d = static_cast<double>(height_ + 2);
-  const std::uint8_t* step = step_.data();
-  const std::size_t n = dirs.size();
-  if (!(gx >= 0.0 && gy >= 0.0 && gx < pw_d && gy < ph_d)) {
+  // An origin in the blocking ring or beyond sees nothing. From inside, the ring stops every ray
+  // before it can leave the padded grid, so the loop needs no bounds checks.
+  if (!(gx >= 0.5 && gy >= 0.5 && gx < width_ + 1.5 && gy < height_ + 1.5)) {
     for (std::size_t i = 0; i < n; ++i) out[i] = 0.0;
-    return;
+    return !kBounded || bounds.above < 0.0;
   }
-  std::array<Lane, kLanes> lanes;
+  // Bounds on the sum: the finished rays' lengths plus at most max_range_m per unfinished ray.
+  double done_sum = 0.0;
+  std::size_t unfinished = n;
+  const std::uint8_t* step = step_.data();
+  const double* step_cells = kStepTable.cells.data();
+  std::array<double, kLanes> t;
   std::array<std::size_t, kLanes> ray;
   std::size_t next = 0;
   int active = 0;
   for (int k = 0; k < kLanes; ++k) {
+    t[k] = 0.0;
     if (next < n) {
-      lanes[k] = MakeLane(dirs[next]);
       ray[k] = next++;
       ++active;
     } else {
@@ -214,75 +306,99 @@ void VisibilityField::March(const Vec2& origin, std::span<const Vec2> dirs, doub
   while (active > 0) {
     for (int k = 0; k < kLanes; ++k) {
       if (ray[k] == n) continue;
-      Lane& l = lanes[k];
-      const double px = gx + l.t * l.dx;
-      const double py = gy + l.t * l.dy;
-      const double qx = px + l.bias_x;
-      const double qy = py + l.bias_y;
-      bool done = false;
-      double result = 0.0;
-      if (qx < 0.0 || qy < 0.0 || qx >= pw_d || qy >= ph_d) {
-        done = true;  // only through the blocking ring, so at its edge
-        result = std::min(l.t, max_t) * res_m_;
-      } else {
-        const int ix = static_cast<int>(qx);  // floor: qx, qy >= 0
-        const int iy = static_cast<int>(qy);
-        const std::uint8_t code = step[static_cast<std::size_t>(iy) * pw + ix];
-        if (code == kBlockedCode) {
-          done = true;
-          result = std::min(l.t, max_t) * res_m_;
-        } else {
-          // Distance to the cell's exit: at least kBoundaryBias, so every step makes progress.
-          const double exit_x = (l.pos_x ? (ix + 1 - px) : (px - ix)) * l.inv_x;
-          const double exit_y = (l.pos_y ? (iy + 1 - py) : (py - iy)) * l.inv_y;
-          l.t += std::max(StepCells(code), std::min(exit_x, exit_y));
-          if (l.t > max_t) {
-            done = true;
-            result = max_range_m;
-          }
+      const RayConst& r = rays[ray[k]];
+      const double px = gx + t[k] * r.dx;
+      const double py = gy + t[k] * r.dy;
+      const int ix = static_cast<int>(px + r.bias_x);  // floor: positive
+      const int iy = static_cast<int>(py + r.bias_y);
+      const std::uint8_t code = step[static_cast<std::size_t>(iy) * pw + ix];
+      // Distance to the cell's exit: at least the boundary bias, so every step makes progress.
+      const double exit_x = (ix + r.off_x - px) * r.sinv_x;
+      const double exit_y = (iy + r.off_y - py) * r.sinv_y;
+      const double next_t = t[k] + std::max(step_cells[code], std::min(exit_x, exit_y));
+      if (code != kBlockedCode && next_t <= max_t) {
+        t[k] = next_t;
+        continue;
+      }
+      const double length = code == kBlockedCode ? std::min(t[k], max_t) * res_m_ : max_range_m;
+      out[ray[k]] = length;
+      if constexpr (kBounded) {
+        done_sum += length;
+        --unfinished;
+        if (done_sum + static_cast<double>(unfinished) * max_range_m <= bounds.above ||
+            done_sum >= bounds.below) {
+          return false;
         }
       }
-      if (done) {
-        out[ray[k]] = result;
-        if (next < n) {
-          lanes[k] = MakeLane(dirs[next]);
-          ray[k] = next++;
-        } else {
-          ray[k] = n;
-          --active;
-        }
+      t[k] = 0.0;
+      if (next < n) {
+        ray[k] = next++;
+      } else {
+        ray[k] = n;
+        --active;
       }
     }
   }
+  return true;
 }
 
 double VisibilityField::CastRay(const Vec2& origin, const Vec2& dir, double max_range_m) const {
   assert(!empty());
+  const RayTable table(std::span<const Vec2>(&dir, 1));
   double out = 0.0;
-  March<1>(origin, std::span<const Vec2>(&dir, 1), max_range_m, &out);
+  March<1, false>(origin, table.rays().data(), 1, max_range_m, &out, {});
   return out;
 }
 
 void VisibilityField::CastRays(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m,
                                std::span<double> out) const {
-  assert(!empty() && out.size() >= dirs.size());
-  March<8>(origin, dirs, max_range_m, out.data());
+  CastRays(origin, RayTable(dirs), max_range_m, out);
 }
 
-double VisibilityField::Score(const Vec2& p, std::span<const Vec2> dirs, double max_range_m) const {
+void VisibilityField::CastRays(const Vec2& origin, const RayTable& table, double max_range_m,
+                               std::span<double> out) const {
+  assert(!empty() && out.size() >= table.size());
+  March<8, false>(origin, table.rays().data(), table.size(), max_range_m, out.data(), {});
+}
+
+double VisibilityField::Score(const Vec2& p, const RayTable& table, double max_range_m) const {
+  return *BoundedScore(p, table, max_range_m, {});
+}
+
+std::optional<double> VisibilityField::BoundedScore(const Vec2& p, const RayTable& table,
+                                                    double max_range_m, ScoreBounds bounds) const {
+  // Lengths are summed in ray order after marching, so that a score does not depend on the bounds.
   constexpr std::size_t kChunk = 256;
   std::array<double, kChunk> lengths;
   double sum = 0.0;
-  for (std::size_t i = 0; i < dirs.size(); i += kChunk) {
-    const std::size_t m = std::min(kChunk, dirs.size() - i);
-    CastRays(p, dirs.subspan(i, m), max_range_m, std::span<double>(lengths.data(), m));
+  const std::vector<RayConst>& rays = table.rays();
+  const bool bounded = bounds.above > -std::numeric_limits<double>::infinity() ||
+                       bounds.below < std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < rays.size(); i += kChunk) {
+    const std::size_t m = std::min(kChunk, rays.size() - i);
+    if (bounded) {
+      // What the rays after this chunk can add (at most max_range_m each), and what came before.
+      const double later = static_cast<double>(rays.size() - i - m) * max_range_m;
+      // kSlack [m] covers the rounding of sums taken in another order.
+      constexpr double kSlack = 1e-9;
+      const ScoreBounds chunk{bounds.above - sum - later - kSlack, bounds.below - sum + kSlack};
+      if (!March<8, true>(p, rays.data() + i, m, max_range_m, lengths.data(), chunk)) {
+        return std::nullopt;
+      }
+    } else {
+      March<8, false>(p, rays.data() + i, m, max_range_m, lengths.data(), {});
+    }
     for (std::size_t j = 0; j < m; ++j) sum += lengths[j];
   }
   return sum;
 }
 
+double VisibilityField::Score(const Vec2& p, std::span<const Vec2> dirs, double max_range_m) const {
+  return Score(p, RayTable(dirs), max_range_m);
+}
+
 double VisibilityField::Score(const Vec2& p, int rays, double max_range_m) const {
-  return Score(p, RayDirections(rays), max_range_m);
+  return Score(p, RayTable(RayDirections(rays)), max_range_m);
 }
 
 bool VisibilityField::LineOfSight(const Vec2& a, const Vec2& b) const {
@@ -325,41 +441,51 @@ ReachableSet::ReachableSet(const VisibilityField& field, const Vec2& start,
     : width_(field.width()), height_(field.height()) {
   const std::size_t n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
   reach_.assign(n, 0);
-  const auto index = [this](int ix, int iy) {
-    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) +
-           static_cast<std::size_t>(ix);
-  };
+  // Flood fill on a grid padded by one impassable cell, with linear indices: no bounds checks.
+  // state: 0 impassable, 1 passable and not reached yet, 2 reached.
+  const int pw = width_ + 2;
   const std::vector<std::uint8_t> clear = field.ClearMask(passage_clearance_m);
-  const auto passable = [&](int ix, int iy) { return clear[index(ix, iy)] != 0; };
-  std::vector<CellIndex> queue;
-  const auto push = [&](int ix, int iy) {
-    if (ix < 0 || iy < 0 || ix >= width_ || iy >= height_) return;
-    if (reach_[index(ix, iy)] || !passable(ix, iy)) return;
-    reach_[index(ix, iy)] = 1;
-    queue.push_back({ix, iy});
+  std::vector<std::uint8_t> state(static_cast<std::size_t>(pw) * (height_ + 2), 0);
+  for (int iy = 0; iy < height_; ++iy) {
+    std::memcpy(state.data() + static_cast<std::size_t>(iy + 1) * pw + 1,
+                clear.data() + static_cast<std::size_t>(iy) * width_, width_);
+  }
+  std::vector<int> queue;
+  queue.reserve(n / 2);
+  const auto push = [&](int i) {
+    if (state[static_cast<std::size_t>(i)] != 1) return;
+    state[static_cast<std::size_t>(i)] = 2;
+    queue.push_back(i);
   };
+  const auto padded = [pw](int ix, int iy) { return (iy + 1) * pw + ix + 1; };
   const double res = field.resolution_m();
   const int r_cells = static_cast<int>(std::ceil(start_radius_m / res));
   const CellIndex sc = field.CellOf(start);
   const int sx = sc.x;
   const int sy = sc.y;
-  if (passable(sx, sy)) {
-    push(sx, sy);
+  const bool inside = sx >= 0 && sy >= 0 && sx < width_ && sy < height_;
+  if (inside && state[static_cast<std::size_t>(padded(sx, sy))] == 1) {
+    push(padded(sx, sy));
   } else {
-    for (int iy = sy - r_cells; iy <= sy + r_cells; ++iy) {
-      for (int ix = sx - r_cells; ix <= sx + r_cells; ++ix) {
+    for (int iy = std::max(0, sy - r_cells); iy <= std::min(height_ - 1, sy + r_cells); ++iy) {
+      for (int ix = std::max(0, sx - r_cells); ix <= std::min(width_ - 1, sx + r_cells); ++ix) {
         const double ddx = (ix - sx) * res;
         const double ddy = (iy - sy) * res;
-        if (ddx * ddx + ddy * ddy <= start_radius_m * start_radius_m) push(ix, iy);
+        if (ddx * ddx + ddy * ddy <= start_radius_m * start_radius_m) push(padded(ix, iy));
       }
     }
   }
   for (std::size_t head = 0; head < queue.size(); ++head) {
-    const CellIndex c = queue[head];
-    push(c.x + 1, c.y);
-    push(c.x - 1, c.y);
-    push(c.x, c.y + 1);
-    push(c.x, c.y - 1);
+    const int i = queue[head];
+    push(i + 1);
+    push(i - 1);
+    push(i + pw);
+    push(i - pw);
+  }
+  for (int iy = 0; iy < height_; ++iy) {
+    const std::uint8_t* row = state.data() + static_cast<std::size_t>(iy + 1) * pw + 1;
+    std::uint8_t* out = reach_.data() + static_cast<std::size_t>(iy) * width_;
+    for (int ix = 0; ix < width_; ++ix) out[ix] = row[ix] == 2 ? 1 : 0;
   }
   count_ = queue.size();
 }
@@ -370,11 +496,12 @@ SeedCandidates::SeedCandidates(const VisibilityField& field, const ReachableSet&
   const int w = field.width();
   const int h = field.height();
   is_candidate_ = field.ClearMask(seed_clearance_m);
+  const std::uint8_t* reached = reach.cells().data();
+  for (std::size_t i = 0; i < is_candidate_.size(); ++i) is_candidate_[i] &= reached[i];
   for (int iy = 0; iy < h; ++iy) {
+    const std::uint8_t* row = is_candidate_.data() + static_cast<std::size_t>(iy) * w;
     for (int ix = 0; ix < w; ++ix) {
-      std::uint8_t& c = is_candidate_[static_cast<std::size_t>(iy) * w + ix];
-      c = c && reach.Reachable(ix, iy) ? 1 : 0;
-      if (c) cells_.push_back({ix, iy});
+      if (row[ix]) cells_.push_back({ix, iy});
     }
   }
 }
@@ -424,15 +551,22 @@ std::vector<Vec2> SeedCandidates::InDisc(const Vec2& centre, double radius_m, in
 
 namespace {
 
-template <typename Better>
+// The best seed by `maximise` (else minimise). Seeds that cannot beat the best so far are given up
+// part way (exact: the same choice and score as scoring every seed in full).
 std::optional<VisibilityChoice> BestOf(const VisibilityField& field, std::span<const Vec2> seeds,
-                                       const SeedSettings& settings, Better better) {
+                                       const SeedSettings& settings, bool maximise) {
   if (seeds.empty()) return std::nullopt;
-  const std::vector<Vec2> dirs = RayDirections(settings.rays);
+  const RayTable table(RayDirections(settings.rays));
   std::optional<VisibilityChoice> best;
   for (const Vec2& seed : seeds) {
-    const double score = field.Score(seed, dirs, settings.max_range_m);
-    if (!best || better(score, best->score)) best = VisibilityChoice{seed, score};
+    ScoreBounds bounds;
+    if (best) (maximise ? bounds.above : bounds.below) = best->score;
+    const std::optional<double> score =
+        field.BoundedScore(seed, table, settings.max_range_m, bounds);
+    if (!score) continue;
+    if (!best || (maximise ? *score > best->score : *score < best->score)) {
+      best = VisibilityChoice{seed, *score};
+    }
   }
   return best;
 }
@@ -443,7 +577,7 @@ std::optional<VisibilityChoice> MaxVisibility(const VisibilityField& field,
                                               const SeedCandidates& candidates,
                                               const SeedSettings& settings, std::mt19937_64& rng) {
   const std::vector<Vec2> seeds = candidates.Uniform(settings.num_seeds, rng);
-  return BestOf(field, seeds, settings, [](double a, double b) { return a > b; });
+  return BestOf(field, seeds, settings, /*maximise=*/true);
 }
 
 std::optional<VisibilityChoice> MinVisibility(const VisibilityField& field,
@@ -453,7 +587,7 @@ std::optional<VisibilityChoice> MinVisibility(const VisibilityField& field,
   const std::vector<Vec2> seeds = radius_m > 0.0
                                       ? candidates.InDisc(centre, radius_m, settings.num_seeds, rng)
                                       : candidates.Uniform(settings.num_seeds, rng);
-  return BestOf(field, seeds, settings, [](double a, double b) { return a < b; });
+  return BestOf(field, seeds, settings, /*maximise=*/false);
 }
 
 WatchPoints MakeWatchPoints(const VisibilityField& field, const Vec2& last_sighting,

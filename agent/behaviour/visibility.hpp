@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <span>
@@ -23,14 +24,52 @@ namespace pe::behaviour {
 // for many seeds use VisibilityField::Score, which gives the same numbers much faster.
 double VisibilityScore(const OccupancyGrid& belief, Vec2 p, int rays, double max_range_m);
 
+// Per-direction constants of ray marching, computed once for a set of directions and shared by
+// every origin (a seed choice casts the same 180 directions from 256 seeds).
+struct RayConst {
+  double dx = 0.0, dy = 0.0;  // unit direction
+  double sinv_x = 0.0,
+         sinv_y = 0.0;              // +-1 / |dx|, +-1 / |dy| with the direction's sign (huge for 0)
+  double off_x = 0.0, off_y = 0.0;  // 1 when the component is >= 0, else 0 (the cell's exit side)
+  double bias_x = 0.0, bias_y = 0.0;  // boundary tie-break, the direction's sign [cells]
+};
+// Score bounds: scoring may stop once the score is surely <= above or surely >= below.
+struct ScoreBounds {
+  double above = -std::numeric_limits<double>::infinity();
+  double below = std::numeric_limits<double>::infinity();
+};
+
+class RayTable {
+ public:
+  RayTable() = default;
+  explicit RayTable(std::span<const Vec2> dirs);
+  std::size_t size() const { return rays_.size(); }
+  const std::vector<RayConst>& rays() const { return rays_; }
+
+ private:
+  std::vector<RayConst> rays_;
+};
+
 // A distance field over a belief map, for fast ray casting by sphere tracing and for clearance.
-// Build cost is linear in the cells (an exact Euclidean distance transform); rebuild it when the
-// occupied cells change, at most at the re-choose rate (2 Hz). It keeps no reference to the grid.
+// Build cost is linear in the cells (an exact Euclidean distance transform); Update brings it up
+// to date incrementally when cells only became occupied (the usual case while mapping). Distances
+// are exact up to a cap of about 97 cells and clamped there (nothing needs more). It keeps no
+// reference to the grid.
 class VisibilityField {
  public:
+  // Update rebuilds instead of updating locally beyond this many new occupied cells.
+  static constexpr std::size_t kMaxIncrementalCells = 4000;
+
   VisibilityField() = default;
   explicit VisibilityField(const OccupancyGrid& belief) { Build(belief); }
   void Build(const OccupancyGrid& belief);
+  // Brings the field up to date with `belief` (same size, resolution and origin: locally, by a
+  // brushfire from the new occupied cells; a cleared cell or another geometry: Build). Returns
+  // true when the occupied cells changed. Costs one pass over the cells plus the changed region.
+  bool Update(const OccupancyGrid& belief);
+  // Marks cells (belief coordinates) occupied and updates the distances around them; cells off
+  // the map or already blocking are skipped.
+  void AddBlocked(std::span<const CellIndex> cells);
 
   bool empty() const { return width_ == 0; }
   int width() const { return width_; }
@@ -45,10 +84,18 @@ class VisibilityField {
   // CastRay for many directions from one origin (interleaved: several times faster).
   void CastRays(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m,
                 std::span<double> out) const;
+  void CastRays(const Vec2& origin, const RayTable& table, double max_range_m,
+                std::span<double> out) const;
   // Sum of ray lengths, as VisibilityScore.
   double Score(const Vec2& p, int rays, double max_range_m) const;
   // Score with precomputed unit directions (see RayDirections).
   double Score(const Vec2& p, std::span<const Vec2> dirs, double max_range_m) const;
+  // Score with a precomputed table (the fastest: no per-ray set-up).
+  double Score(const Vec2& p, const RayTable& table, double max_range_m) const;
+  // Score, or nullopt as soon as it is sure to be <= bounds.above or >= bounds.below (a seed that
+  // cannot beat the best so far). A returned score equals Score's bit for bit.
+  std::optional<double> BoundedScore(const Vec2& p, const RayTable& table, double max_range_m,
+                                     ScoreBounds bounds) const;
   // True when nothing blocks the segment a-b (unknown is transparent).
   bool LineOfSight(const Vec2& a, const Vec2& b) const;
 
@@ -72,8 +119,11 @@ class VisibilityField {
   std::vector<std::uint8_t> ClearMask(double clearance_m) const;
 
  private:
-  template <int kLanes>
-  void March(const Vec2& origin, std::span<const Vec2> dirs, double max_range_m, double* out) const;
+  // Marches n rays; with kBounded, returns false (out partly filled) once the sum of the n
+  // lengths is sure to be <= bounds.above or >= bounds.below.
+  template <int kLanes, bool kBounded>
+  bool March(const Vec2& origin, const RayConst* rays, std::size_t n, double max_range_m,
+             double* out, ScoreBounds bounds) const;
 
   // Distance (in cells) from a cell centre to the nearest blocking cell centre, with the map's
   // outside counted as blocking; indexed on a grid padded by one cell on each side.
@@ -92,7 +142,8 @@ class VisibilityField {
 };
 
 // Hash of which cells are occupied (free/unknown do not matter for visibility): a cheap test of
-// whether a field built earlier is still current.
+// whether a field built earlier is still current. A sum over the occupied cells' hashes, so that
+// VisibilityField::AddBlocked keeps it current without a pass over the map.
 std::uint64_t OccupancyFingerprint(const OccupancyGrid& belief);
 
 // Unit vectors at angles 2*pi*k/rays.
@@ -114,6 +165,8 @@ class ReachableSet {
                   static_cast<std::size_t>(ix)] != 0;
   }
   std::size_t count() const { return count_; }
+  // Per cell (row-major, width x height): 1 where reachable.
+  const std::vector<std::uint8_t>& cells() const { return reach_; }
 
  private:
   int width_ = 0;

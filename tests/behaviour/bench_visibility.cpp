@@ -6,11 +6,15 @@
 // one-pixel diagonals). The belief map is the whole true map, known (the slowest case: rays stop
 // at walls, so most of them run near walls).
 //
-// Cases: the scoring alone on a built field (what Algorithm 3 costs per choice), the field build
-// (distance transform, at most once per 2 Hz re-choose), reachability + candidates (flood fill),
-// the whole re-choose, and the exact 4-connected CastRay doing the same scoring, for comparison.
+// Cases: the scoring alone on a built field (every seed scored in full), Algorithm 3 as the
+// behaviours run it (seeds that cannot win are given up part way), the field build (distance
+// transform), reachability + candidates (flood fill), the whole re-choose from scratch, the
+// re-choose after a few new obstacle cells (incremental field update, what the pursuer does while
+// mapping), the incremental update alone, and the exact 4-connected CastRay doing the same
+// scoring, for comparison.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <random>
@@ -91,10 +95,10 @@ void BM_ScoreSeeds(benchmark::State& state) {
   const SeedCandidates cands(field, reach, s.seed_clearance_m);
   std::mt19937_64 rng(1);
   const std::vector<Vec2> seeds = cands.Uniform(s.num_seeds, rng);
-  const std::vector<Vec2> dirs = RayDirections(s.rays);
+  const RayTable table(RayDirections(s.rays));
   for (auto _ : state) {
     double best = 0.0;
-    for (const Vec2& p : seeds) best = std::max(best, field.Score(p, dirs, s.max_range_m));
+    for (const Vec2& p : seeds) best = std::max(best, field.Score(p, table, s.max_range_m));
     benchmark::DoNotOptimize(best);
   }
   AddContext(state);
@@ -150,6 +154,77 @@ void BM_FullRechoose(benchmark::State& state) {
   AddContext(state);
 }
 BENCHMARK(BM_FullRechoose)->Unit(benchmark::kMillisecond);
+
+// The re-choose as the pursuer runs it after mapping added state.range(0) obstacle cells since the
+// last one (about 10 ticks of mapping at 2 Hz): the field brought up to date incrementally, the
+// reachable set and candidates recomputed (the map changed), Algorithm 3.
+void BM_FullRechooseAfterNewCells(benchmark::State& state) {
+  const SeedSettings s = Settings();
+  const int new_cells = static_cast<int>(state.range(0));
+  // The map before: the true map with new_cells obstacle cells next to free space still unseen.
+  OccupancyGrid before = g_map;
+  std::vector<CellIndex> edge;
+  for (int iy = 1; iy + 1 < g_map.height(); ++iy) {
+    for (int ix = 1; ix + 1 < g_map.width(); ++ix) {
+      if (g_map.At(ix, iy) == Cell::kOccupied &&
+          (g_map.At(ix + 1, iy) != Cell::kOccupied || g_map.At(ix - 1, iy) != Cell::kOccupied ||
+           g_map.At(ix, iy + 1) != Cell::kOccupied || g_map.At(ix, iy - 1) != Cell::kOccupied)) {
+        edge.push_back({ix, iy});
+      }
+    }
+  }
+  std::mt19937_64 pick(7);
+  std::shuffle(edge.begin(), edge.end(), pick);
+  for (int i = 0; i < new_cells && i < static_cast<int>(edge.size()); ++i) {
+    before.Set(edge[static_cast<std::size_t>(i)].x, edge[static_cast<std::size_t>(i)].y,
+               Cell::kFree);
+  }
+  const VisibilityField base(before);
+  const Vec2 start = Start(base);
+  std::mt19937_64 rng(1);
+  VisibilityField field;
+  for (auto _ : state) {
+    state.PauseTiming();
+    field = base;
+    state.ResumeTiming();
+    field.Update(g_map);
+    const ReachableSet reach(field, start, s.passage_clearance_m, s.start_radius_m);
+    const SeedCandidates cands(field, reach, s.seed_clearance_m);
+    benchmark::DoNotOptimize(MaxVisibility(field, cands, s, rng));
+  }
+  AddContext(state);
+  state.counters["new_cells"] = new_cells;
+}
+BENCHMARK(BM_FullRechooseAfterNewCells)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
+
+// The field brought up to date after state.range(0) new obstacle cells (part of the above).
+void BM_FieldUpdateAfterNewCells(benchmark::State& state) {
+  const int new_cells = static_cast<int>(state.range(0));
+  OccupancyGrid before = g_map;
+  std::mt19937_64 pick(7);
+  std::vector<CellIndex> occupied;
+  for (int iy = 0; iy < g_map.height(); ++iy) {
+    for (int ix = 0; ix < g_map.width(); ++ix) {
+      if (g_map.At(ix, iy) == Cell::kOccupied) occupied.push_back({ix, iy});
+    }
+  }
+  std::shuffle(occupied.begin(), occupied.end(), pick);
+  for (int i = 0; i < new_cells && i < static_cast<int>(occupied.size()); ++i) {
+    before.Set(occupied[static_cast<std::size_t>(i)].x, occupied[static_cast<std::size_t>(i)].y,
+               Cell::kFree);
+  }
+  const VisibilityField base(before);
+  VisibilityField field;
+  for (auto _ : state) {
+    state.PauseTiming();
+    field = base;
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(field.Update(g_map));
+  }
+  AddContext(state);
+  state.counters["new_cells"] = new_cells;
+}
+BENCHMARK(BM_FieldUpdateAfterNewCells)->Arg(10)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 
 void BM_ScoreSeedsExactCastRay(benchmark::State& state) {
   const VisibilityField field(g_map);

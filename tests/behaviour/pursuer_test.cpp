@@ -156,6 +156,34 @@ TEST_F(PursuerTest, AccountsTheTimeInEachMode) {
   EXPECT_NEAR(s[0] + s[1] + s[2] + s[3], t, 1e-6);
 }
 
+TEST(CandidateCacheTest, RecomputesOnlyWhenTheMapChangesOrTheRobotLeavesTheReachableSet) {
+  // Two rooms joined by a door; the robot walks about the left one.
+  OccupancyGrid g = Room(300, 150, Cell::kFree);
+  for (int y = 0; y < 150; ++y) {
+    if (y < 60 || y > 90) g.Set(150, y, Cell::kOccupied);
+  }
+  FieldCache fields;
+  fields.Update(g);
+  CandidateCache cache;
+  const SeedSettings s;
+  const SeedCandidates& first = cache.Update(fields.field(), In(40, 40), s);
+  EXPECT_TRUE(first.Contains(In(250, 75)));
+  cache.Update(fields.field(), In(60, 90), s);  // moved, same map: reused
+  EXPECT_EQ(cache.recomputed(), 1);
+  // The door closes: the field changes in place and the candidates follow.
+  for (int y = 60; y <= 90; ++y) g.Set(150, y, Cell::kOccupied);
+  EXPECT_TRUE(fields.Update(g));
+  const SeedCandidates& closed = cache.Update(fields.field(), In(60, 90), s);
+  EXPECT_EQ(cache.recomputed(), 2);
+  EXPECT_FALSE(closed.Contains(In(250, 75)));
+  EXPECT_TRUE(closed.Contains(In(75, 75)));
+  // Standing in the other (now separate) room: a fresh fill from there.
+  const SeedCandidates& right = cache.Update(fields.field(), In(250, 75), s);
+  EXPECT_EQ(cache.recomputed(), 3);
+  EXPECT_TRUE(right.Contains(In(250, 75)));
+  EXPECT_FALSE(right.Contains(In(75, 75)));
+}
+
 TEST_F(PursuerTest, SameSeedSameInputsSameGoals) {
   PursuerBehaviour other;
   for (int i = 0; i < 30; ++i) {

@@ -286,6 +286,124 @@ TEST(VisibilityTest, SmartSeedingPicksTheSeedThatSeesAroundTheCorner) {
   EXPECT_TRUE(field.LineOfSight(choice->point, predicted[1]));
 }
 
+// Adds a few obstacle pieces as mapping does between two re-chooses: wall stretches, isolated
+// cells, a diagonal line.
+void AddObstacles(OccupancyGrid& g, std::mt19937_64& rng, int pieces) {
+  std::uniform_int_distribution<int> pos(0, g.width() - 1);
+  std::uniform_int_distribution<int> len(1, 12);
+  for (int i = 0; i < pieces; ++i) {
+    const int x = pos(rng), y = pos(rng), l = len(rng);
+    for (int k = 0; k < l; ++k) {
+      const int xx = i % 3 == 0 ? x + k : x + (i % 3 == 2 ? k : 0);
+      const int yy = i % 3 == 1 ? y + k : y + (i % 3 == 2 ? k : 0);
+      if (g.InBounds(xx, yy)) g.Set(xx, yy, Cell::kOccupied);
+    }
+  }
+}
+
+TEST(VisibilityTest, IncrementalUpdateAgreesWithARebuild) {
+  OccupancyGrid g = RandomField(300, 31);
+  VisibilityField field(g);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coord(0.0, 300 * kIn);
+  std::uniform_real_distribution<double> angle(-kPi, kPi);
+  for (int round = 0; round < 6; ++round) {
+    AddObstacles(g, rng, 20);
+    EXPECT_TRUE(field.Update(g));
+    const VisibilityField rebuilt(g);
+    EXPECT_EQ(field.fingerprint(), rebuilt.fingerprint());
+    EXPECT_EQ(field.fingerprint(), OccupancyFingerprint(g));
+    double worst = 0.0;
+    for (int iy = 0; iy < g.height(); ++iy) {
+      for (int ix = 0; ix < g.width(); ++ix) {
+        ASSERT_EQ(field.Blocked(ix, iy), rebuilt.Blocked(ix, iy)) << ix << "," << iy;
+        worst = std::max(worst, std::abs(field.ClearanceM(ix, iy) - rebuilt.ClearanceM(ix, iy)));
+      }
+    }
+    // The brushfire spreads nearest obstacles over 8 neighbours: exact but in rare corners.
+    EXPECT_LE(worst, 0.01 * kIn) << "round " << round;
+    int off = 0;
+    for (int i = 0; i < 2000; ++i) {
+      const Vec2 o(coord(rng), coord(rng));
+      const double a = angle(rng);
+      const Vec2 dir(std::cos(a), std::sin(a));
+      const double exact = pe::CastRay(g, o, dir, 240 * kIn);
+      if (std::abs(field.CastRay(o, dir, 240 * kIn) - exact) > 1e-9) ++off;
+    }
+    EXPECT_LE(off, 4) << "round " << round;
+  }
+  EXPECT_FALSE(field.Update(g));  // nothing new
+}
+
+TEST(VisibilityTest, ClearedCellsAndOtherGeometryRebuild) {
+  OccupancyGrid g = Box(100, 100);
+  FillRect(g, 40, 40, 60, 60, Cell::kOccupied);
+  VisibilityField field(g);
+  FillRect(g, 40, 40, 60, 60, Cell::kFree);  // a mapping correction: cells cleared
+  EXPECT_TRUE(field.Update(g));
+  EXPECT_NEAR(field.CastRay(In(20.5, 50.5), Vec2(1, 0), 240 * kIn), 78.5 * kIn, 1e-9);
+  const OccupancyGrid bigger = Box(120, 100);
+  EXPECT_TRUE(field.Update(bigger));
+  EXPECT_EQ(field.width(), 120);
+  EXPECT_EQ(field.fingerprint(), OccupancyFingerprint(bigger));
+}
+
+TEST(VisibilityTest, BoundedScoreGivesUpOnlyOnSeedsThatCannotWin) {
+  const OccupancyGrid g = RandomField(300, 13);
+  const VisibilityField field(g);
+  const RayTable table(RayDirections(180));
+  const double range = 240 * kIn;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coord(0.0, 300 * kIn);
+  int gave_up = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Vec2 p(coord(rng), coord(rng));
+    const double score = field.Score(p, table, range);
+    const double threshold = std::uniform_real_distribution<double>(0.0, 180 * range)(rng);
+    const std::optional<double> above = field.BoundedScore(p, table, range, {threshold, 1e300});
+    if (above) {
+      EXPECT_EQ(*above, score);  // bit for bit
+    } else {
+      EXPECT_LE(score, threshold);
+      ++gave_up;
+    }
+    const std::optional<double> below = field.BoundedScore(p, table, range, {-1.0, threshold});
+    if (below) {
+      EXPECT_EQ(*below, score);
+    } else {
+      EXPECT_GE(score, threshold);
+    }
+  }
+  EXPECT_GT(gave_up, 0);
+}
+
+TEST(VisibilityTest, MaxVisibilityChoosesTheBestScoredSeed) {
+  // Pruned scoring must choose what scoring every seed in full would.
+  const OccupancyGrid g = RandomField(300, 17);
+  const VisibilityField field(g);
+  const SeedSettings settings;
+  const ReachableSet reach(field, In(150, 150), settings.passage_clearance_m,
+                           settings.start_radius_m);
+  const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+  for (std::uint64_t seed = 0; seed < 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    std::mt19937_64 same(seed);
+    const auto best = MaxVisibility(field, cands, settings, rng);
+    ASSERT_TRUE(best.has_value());
+    double top = -1.0;
+    Vec2 top_point = Vec2::Zero();
+    for (const Vec2& p : cands.Uniform(settings.num_seeds, same)) {
+      const double s = field.Score(p, settings.rays, settings.max_range_m);
+      if (s > top) {
+        top = s;
+        top_point = p;
+      }
+    }
+    EXPECT_EQ(best->score, top);
+    EXPECT_EQ(best->point, top_point);
+  }
+}
+
 TEST(VisibilityTest, NoCandidatesGivesNoChoice) {
   const OccupancyGrid g = Box(20, 20);  // too small for the robot
   const VisibilityField field(g);
