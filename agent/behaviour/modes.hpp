@@ -73,6 +73,8 @@ class CandidateCache {
   // The candidates for a robot at `start` on `field` (which must outlive the cache's use of it).
   const SeedCandidates& Update(const VisibilityField& field, const Vec2& start,
                                const SeedSettings& settings);
+  // The reachable set behind the last candidates (Update first).
+  const ReachableSet& reach() const { return *reach_; }
   // How many times the candidates were recomputed; for tests and benchmarks.
   int recomputed() const { return recomputed_; }
 
