@@ -48,7 +48,7 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
     }
     if (stop) break;
     for (std::size_t r = 0; r < nu; ++r) {
-      const bool fresh = received_utime[r] >= 0 && sim.utime() - received_utime[r] <= watchdog_us;
+      const bool fresh = received_utime[r] >= 0 && sim.utime() - received_utime[r] < watchdog_us;
       applied[r] = fresh ? latest[r] : WheelCommand{};
     }
     sim.Step(applied);
