@@ -24,7 +24,7 @@ target_link_libraries(pe_test_support PUBLIC pe_launch)
 target_compile_definitions(pe_test_support PRIVATE
   PE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 
-foreach(area common simulator agent planner behaviour tools integration experiment reliability fuzz)
+foreach(area common simulator agent planner behaviour behaviour_integration tools integration experiment reliability fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

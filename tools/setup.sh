@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine and builds the project: installs the Debian packages the build
 # needs, makes sure LCM's multicast has a route, configures and builds into build/.
-# Usage: tools/setup.sh [--sanitize]   (as root, or with sudo available)
+# Usage: tools/setup.sh [--sanitize | --fuzz]   (as root, or with sudo available)
+#   --sanitize: the `asan` preset (ASan + UBSan) into build-asan/, every target but benchmarks
+#   --fuzz:     the `fuzz` preset (clang, libFuzzer) into build-fuzz/, the fuzz targets only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -11,7 +13,8 @@ if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
 PACKAGES=(build-essential cmake pkg-config git
   liblcm-dev liblcm-bin libglib2.0-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev
-  libopencv-videoio-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev iproute2)
+  libopencv-videoio-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev iproute2
+  clang libclang-rt-14-dev)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -30,11 +33,10 @@ if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
   $SUDO ip route add 224.0.0.0/4 dev lo
 fi
 
-build_dir=build
-cmake_args=(-DCMAKE_BUILD_TYPE=Release)
-if [ "${1:-}" = "--sanitize" ]; then
-  build_dir=build-asan
-  cmake_args=(-DCMAKE_BUILD_TYPE=RelWithDebInfo -DPE_SANITIZE=ON -DPE_BUILD_BENCHMARKS=OFF)
-fi
-cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null
-cmake --build "$build_dir" -j "$(nproc)"
+# The presets are in CMakePresets.json (release -> build/, asan -> build-asan/, fuzz -> build-fuzz/).
+case "${1:-}" in
+  "") cmake --preset release >/dev/null && cmake --build build -j "$(nproc)" ;;
+  --sanitize) cmake --preset asan >/dev/null && cmake --build build-asan -j "$(nproc)" ;;
+  --fuzz) cmake --preset fuzz >/dev/null && cmake --build --preset fuzz -j "$(nproc)" ;;
+  *) echo "usage: tools/setup.sh [--sanitize | --fuzz]" >&2; exit 2 ;;
+esac
