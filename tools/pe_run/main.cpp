@@ -39,6 +39,8 @@ int main(int argc, char** argv) {
   app.add_option("--log", request.log_path, "Record every channel with lcm-logger to this file");
   app.add_option("--lcm-url", request.lcm_url, "LCM URL (default: a fresh port, ttl=0)");
   app.add_option("--work-dir", request.work_dir, "Keep configurations and process output here");
+  app.add_flag("--record", request.record,
+               "With --work-dir: pe_sim writes truth.csv and each agent summary_<ID>.json there");
   app.add_option("--write-configs", write_configs_dir,
                  "Only write the agents' configuration files into this folder, and exit");
   app.add_option("--pursuer-policy", pursuer_policy, "Scripted pursuer policy")
@@ -59,6 +61,10 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : pe::kExitBadInput;
   }
   if (*seed_opt) request.seed = seed;
+  if (request.record && request.work_dir.empty()) {
+    std::cerr << "pe_run: --record: needs --work-dir (the folder that keeps the records)\n";
+    return pe::kExitBadInput;
+  }
   if (!pursuer_policy.empty()) request.policy_by_role["pursuer"] = pursuer_policy;
   if (!evader_policy.empty()) request.policy_by_role["evader"] = evader_policy;
   for (const std::string& o : overrides) {
