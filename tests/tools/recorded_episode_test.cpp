@@ -2,6 +2,7 @@
 // on the same LCM URL; then the log is summarised, checked, altered, and rendered.
 
 #include <gtest/gtest.h>
+#include <signal.h>
 #include <lcm/lcm-cpp.hpp>
 
 #include <filesystem>
@@ -26,8 +27,9 @@ struct Recorded {
   std::string dir;
   std::string log_path;
   std::string live_png;
-  nlohmann::json live;  // pe_run's JSON line
-  bool ok = false;      // the episode was recorded
+  std::string recorded_path;  // the same episode by pe_log record
+  nlohmann::json live;        // pe_run's JSON line
+  bool ok = false;            // the episode was recorded
   int live_view_exit = -1;
   std::string live_view_err;
 };
@@ -42,7 +44,9 @@ class RecordedEpisode : public ::testing::Test {
     const std::string url = UniqueLcmUrl();
     Process view(
         {BinPath("pe_view"), "--lcm-url", url, "--png", rec_->live_png, "--timeout-s", "300"});
-    std::this_thread::sleep_for(300ms);  // pe_view subscribes before the episode starts
+    rec_->recorded_path = rec_->dir + "/recorded.lcmlog";
+    Process recorder({BinPath("pe_log"), "record", rec_->recorded_path, "--lcm-url", url});
+    std::this_thread::sleep_for(300ms);  // pe_view and the recorder subscribe before the start
     const RunResult r =
         pe::test::Run({BinPath("pe_run"), SourcePath("maps/scenarios/arena_0pct.yaml"), "--seed",
                        "5", "--log", rec_->log_path, "--lcm-url", url},
@@ -52,6 +56,9 @@ class RecordedEpisode : public ::testing::Test {
     const std::optional<int> code = view.Wait(20s);
     rec_->live_view_exit = code ? *code : view.Stop();
     rec_->live_view_err = view.Stderr();
+    std::this_thread::sleep_for(200ms);  // the last messages in flight
+    recorder.Signal(SIGINT);
+    ASSERT_EQ(recorder.Wait(10s), std::optional<int>(0)) << recorder.Stderr();
     rec_->ok = true;
   }
   void SetUp() override { ASSERT_TRUE(rec_->ok) << "the episode could not be recorded"; }
@@ -71,7 +78,7 @@ cv::Vec3b Bgr(const cv::Scalar& s) {
 // The robot's colour fills the 3x3 pixels around its logged centroid.
 void ExpectRobotAt(const cv::Mat& img, const cv::Point2d& p, const cv::Scalar& colour,
                    const std::string& what) {
-  const cv::Point c(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+  const cv::Point c(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
   for (int dy = -1; dy <= 1; ++dy) {
     for (int dx = -1; dx <= 1; ++dx) {
       EXPECT_EQ(img.at<cv::Vec3b>(c + cv::Point(dx, dy)), Bgr(colour)) << what << " at " << c;
@@ -107,8 +114,20 @@ TEST_F(RecordedEpisode, SummaryEqualsTheLiveRunLine) {
   }
 }
 
+TEST_F(RecordedEpisode, CheckMatchesALosslessRecordingTickForTick) {
+  const RunResult r = pe::test::Run({BinPath("pe_log"), "check", rec_->recorded_path}, 60s);
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_EQ(r.out.find("match: " + std::to_string(rec_->live["ticks"].get<long>()) + " ticks"), 0u)
+      << r.out;
+}
+
 TEST_F(RecordedEpisode, CheckMatchesTheFreshLogTickForTick) {
   const RunResult r = pe::test::Run({BinPath("pe_log"), "check", rec_->log_path}, 60s);
+  ASSERT_EQ(r.out.find("mismatch"), std::string::npos) << r.out;
+  if (r.out.find("gap at tick") != std::string::npos) {
+    // lcm-logger lost a whole tick on a loaded machine: every tick before it matched.
+    GTEST_SKIP() << "the log has a gap, the audit could not finish: " << r.out;
+  }
   EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(r.out, m, std::regex("match: (\\d+) ticks"))) << r.out;
@@ -122,11 +141,13 @@ TEST_F(RecordedEpisode, CheckMatchesTheFreshLogTickForTick) {
 TEST_F(RecordedEpisode, CheckFailsOnALogWithAlteredMotorCommands) {
   constexpr std::int64_t kAlteredFrom = 20;
   const std::string altered = rec_->dir + "/altered.lcmlog";
+  std::int64_t altered_from = kAlteredFrom;
   {
     lcm::LogFile in(rec_->log_path, "r");
     lcm::LogFile out(altered, "w");
     ASSERT_TRUE(in.good() && out.good());
     int changed = 0;
+    std::int64_t first_altered = -1;
     while (const lcm::LogEvent* ev = in.readNextEvent()) {
       lcm::LogEvent copy = *ev;
       std::vector<std::uint8_t> buf;
@@ -142,14 +163,16 @@ TEST_F(RecordedEpisode, CheckFailsOnALogWithAlteredMotorCommands) {
         copy.data = buf.data();
         copy.datalen = static_cast<std::int32_t>(buf.size());
         ++changed;
+        if (first_altered < 0 || cmd.tick < first_altered) first_altered = cmd.tick;
       }
       ASSERT_EQ(out.writeEvent(&copy), 0);
     }
     ASSERT_GT(changed, 0);
+    altered_from = first_altered;  // kAlteredFrom unless the logger lost that tick
   }
   const RunResult r = pe::test::Run({BinPath("pe_log"), "check", altered}, 60s);
   EXPECT_EQ(r.exit_code, 1) << r.out << r.err;
-  EXPECT_NE(r.out.find("mismatch at tick " + std::to_string(kAlteredFrom) + ":"), std::string::npos)
+  EXPECT_NE(r.out.find("mismatch at tick " + std::to_string(altered_from) + ":"), std::string::npos)
       << r.out;
 }
 
@@ -208,12 +231,25 @@ TEST_F(RecordedEpisode, BeliefPanesShowObstaclesWhereEachAgentSawThem) {
   };
   const auto share_of = [&](const std::vector<CellIndex>& list, const OccupancyGrid& g,
                             const cv::Rect& pane, const cv::Vec3b& colour) {
-    int hits = 0;
+    int hits = 0, checked = 0;
+    int misses_shown = 0;
     for (const CellIndex& c : list) {
       const cv::Point2d p = renderer.ToPane(g.CellCenter(c), pane);
-      hits += img.at<cv::Vec3b>(static_cast<int>(p.y), static_cast<int>(p.x)) == colour;
+      // Not under the pane's frame or its caption ("Pursuer view" at the top left).
+      const cv::Point2d local = p - cv::Point2d(pane.x, pane.y);
+      if (local.x < 2 || local.y < 2 || local.x > pane.width - 3 || local.y > pane.height - 3 ||
+          (local.x < 110 && local.y < 26)) {
+        continue;
+      }
+      ++checked;
+      const cv::Vec3b got = img.at<cv::Vec3b>(static_cast<int>(p.y), static_cast<int>(p.x));
+      hits += got == colour;
+      if (got != colour && misses_shown++ < 5) {
+        std::cerr << "cell (" << c.x << ", " << c.y << ") at pixel " << p << ": " << got << "\n";
+      }
     }
-    return list.empty() ? 0.0 : static_cast<double>(hits) / static_cast<double>(list.size());
+    EXPECT_GT(checked, 10);
+    return checked == 0 ? 0.0 : static_cast<double>(hits) / checked;
   };
   const cv::Vec3b black(0, 0, 0), grey(view::kUnknownGrey, view::kUnknownGrey, view::kUnknownGrey);
   const view::Layout& l = renderer.layout();

@@ -1,10 +1,13 @@
 #include "tools/pe_log/check.hpp"
 
+#include <cmath>
 #include <deque>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "simulator/bus.hpp"
+#include "simulator/kinematics.hpp"
 #include "simulator/link.hpp"
 #include "simulator/lockstep_clock.hpp"
 #include "simulator/simulation.hpp"
@@ -55,8 +58,39 @@ class ReplayBus : public pe::sim::Bus {
       }
       commands_.push_back(std::move(by_tick));
       ids_.push_back(r.id);
+      max_mps_.push_back(r.max_wheel_speed_mps);
     }
     for (const pe::world_state_t& t : log.truth()) truth_.emplace(t.tick, &t);
+  }
+
+  // A command whose saturated wheel speeds are exactly the logged TRUTH's, or null.
+  const pe::motor_command_t* Rebuild(std::size_t robot, const pe::sensor_frame_t& frame) {
+    const auto it = truth_.find(frame.tick);
+    if (it == truth_.end() || robot >= it->second->robots.size()) return nullptr;
+    const pe::robot_state_t& st = it->second->robots[robot];
+    const double max = max_mps_[robot];
+    // The normalised value whose product with the maximum gives the logged speed bit for bit.
+    const auto solve = [max](double mps) -> std::optional<double> {
+      double c = mps / max;
+      for (int step = 0; step < 8; ++step) {
+        for (const double cand : {c, std::nextafter(c, 2.0), std::nextafter(c, -2.0)}) {
+          if (pe::sim::Saturate({cand, 0.0}, max).left_mps == mps) return cand;
+        }
+        c = std::nextafter(c, mps > 0 ? 2.0 : -2.0);
+      }
+      return std::nullopt;
+    };
+    const std::optional<double> left = solve(st.left_mps), right = solve(st.right_mps);
+    if (!left || !right) return nullptr;
+    pe::motor_command_t& m = rebuilt_.emplace_back();
+    m.nonce = frame.nonce;
+    m.utime = frame.utime;
+    m.tick = frame.tick;
+    m.robot_id = ids_[robot];
+    m.left = *left;
+    m.right = *right;
+    result_.rebuilt.push_back("tick " + std::to_string(frame.tick) + ": " + ids_[robot]);
+    return &m;
   }
 
   void SetCommandHandler(CommandHandler handler) override { handler_ = std::move(handler); }
@@ -64,14 +98,19 @@ class ReplayBus : public pe::sim::Bus {
   void PublishFrame(int robot, const pe::sensor_frame_t& frame) override {
     const auto r = static_cast<std::size_t>(robot);
     const auto it = commands_[r].find(frame.tick);
-    if (it == commands_[r].end()) {
+    const pe::motor_command_t* cmd = it != commands_[r].end() ? it->second : nullptr;
+    if (cmd == nullptr) {
+      cmd = Rebuild(r, frame);
+      if (cmd != nullptr) commands_[r].emplace(frame.tick, cmd);  // for resends of this frame
+    }
+    if (cmd == nullptr) {
       if (missing_tick_ < 0) {
         missing_tick_ = frame.tick;
         missing_robot_ = ids_[r];
       }
       return;
     }
-    queue_.emplace_back(robot, it->second);
+    queue_.emplace_back(robot, cmd);
   }
 
   void PublishTruth(const pe::world_state_t& msg) override {
@@ -124,6 +163,8 @@ class ReplayBus : public pe::sim::Bus {
   CheckResult& result_;
   std::vector<std::map<std::int64_t, const pe::motor_command_t*>> commands_;
   std::vector<std::string> ids_;
+  std::vector<double> max_mps_;
+  std::deque<pe::motor_command_t> rebuilt_;  // stable addresses
   std::map<std::int64_t, const pe::world_state_t*> truth_;
   std::deque<std::pair<int, const pe::motor_command_t*>> queue_;
   CommandHandler handler_;
@@ -153,8 +194,10 @@ CheckResult CheckEpisode(const EpisodeLog& log, const Scenario& scenario,
                     final_status->reason + ")";
     } else {
       result.first_bad_tick = bus.missing_tick();
+      result.gap = true;
       result.difference = "the log has no MOTOR_" + bus.missing_robot() + " command for tick " +
-                          std::to_string(bus.missing_tick());
+                          std::to_string(bus.missing_tick()) +
+                          " and no TRUTH to rebuild it from: cannot go on";
       return result;
     }
   }

@@ -5,9 +5,14 @@
 //
 // The command applied at tick k is the first MOTOR_<ID> message of the episode answering tick k
 // (resends of a frame are answered with the same cached command, so later ones are duplicates).
+// lcm-logger can lose a message on UDP: a command missing from the log is then rebuilt from the
+// wheel speeds of the logged TRUTH of its tick (the physics uses nothing else of a command, so
+// the re-simulation stays bit-exact; that tick's wheel speeds are then not an independent check,
+// its pose still is). Such ticks are counted and named.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "common/scenario.hpp"
 #include "tools/pe_log/episode_log.hpp"
@@ -20,8 +25,12 @@ struct CheckResult {
   std::int64_t ticks_compared = 0;       // of those, with a logged TRUTH to compare
   std::int64_t ticks_without_truth = 0;  // logged TRUTH missing (the logger lost it)
   std::int64_t first_bad_tick = -1;      // -1 when it matched
-  std::string difference;                // what differs at first_bad_tick (or at the end)
-  std::string note;                      // e.g. an aborted episode whose commands stop early
+  // The audit stopped at first_bad_tick because the log lost that tick's command and TRUTH (not a
+  // difference: lcm-logger's subscription queue of 30 drops messages when it falls behind).
+  bool gap = false;
+  std::string difference;            // what differs at first_bad_tick (or at the end)
+  std::string note;                  // e.g. an aborted episode whose commands stop early
+  std::vector<std::string> rebuilt;  // commands rebuilt from TRUTH, as "tick 875: P1"
 };
 
 // `log` must come from a lockstep episode of `scenario` on `grid`.

@@ -24,8 +24,9 @@ cv::Scalar Mix(const cv::Scalar& c, const cv::Scalar& with, double w) {
   return c * (1.0 - w) + with * w;
 }
 
+// The pixel that holds a sub-pixel point (pixel i spans [i, i + 1)).
 cv::Point Pt(const cv::Point2d& p) {
-  return {static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y))};
+  return {static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y))};
 }
 
 void Label(cv::Mat& img, const std::string& text, cv::Point at, double size = 0.45) {

@@ -45,7 +45,8 @@ class Renderer {
   Renderer(const MapData& map, const Scenario* scenario, const RenderOptions& options);
 
   const Layout& layout() const { return layout_; }
-  // Canvas pixel of a world point in the world pane (sub-pixel), or in a belief pane.
+  // Canvas position of a world point in the world pane, or in a belief pane: sub-pixel, pixel i
+  // spans [i, i + 1), so the pixel that holds the point is the floor of each coordinate.
   cv::Point2d WorldToPixel(const Vec2& p) const { return ToPane(p, layout_.world); }
   cv::Point2d ToPane(const Vec2& p, const cv::Rect& pane) const;
 
