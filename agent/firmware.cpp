@@ -39,7 +39,11 @@ std::unique_ptr<Behaviour> MakeBehaviour(const AgentConfig& c, std::optional<Pol
 
 Firmware::Firmware(const AgentConfig& config, std::optional<Policy> policy, FirmwareParts parts,
                    MonotonicClockUs clock)
-    : config_(config), gate_(config.robot_id, config.vision.rays), scheduler_(std::move(clock)) {
+    : config_(config),
+      gate_(config.robot_id, config.vision.rays,
+            LimitsFor(config.world.origin_x_m, config.world.origin_y_m, config.world.width_m,
+                      config.world.height_m, config.vision.range_m)),
+      scheduler_(std::move(clock)) {
   state_.belief = EmptyBelief(config_.world);
   const TimingConfig& t = config_.timing;
   // Other robots are assumed to share our footprint (the scenario's robots do).

@@ -20,15 +20,32 @@ const char* VerdictName(FrameVerdict v) {
   return "?";
 }
 
-std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int expected_rays) {
+FrameLimits LimitsFor(double origin_x_m, double origin_y_m, double width_m, double height_m,
+                      double vision_range_m) {
+  constexpr double kMarginM = 1.0;
+  FrameLimits l;
+  l.min_x_m = origin_x_m - kMarginM;
+  l.max_x_m = origin_x_m + width_m + kMarginM;
+  l.min_y_m = origin_y_m - kMarginM;
+  l.max_y_m = origin_y_m + height_m + kMarginM;
+  l.max_ray_m = vision_range_m * 1.001 + 0.01;
+  return l;
+}
+
+std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int expected_rays,
+                          const FrameLimits& limits) {
   if (f.robot_id != robot_id) return "robot id '" + f.robot_id + "' is not '" + robot_id + "'";
   if (f.utime_us < 0 || f.tick < 0) return "negative utime or tick";
   if (!std::isfinite(f.pose.x) || !std::isfinite(f.pose.y) || !std::isfinite(f.pose.theta)) {
     return "non-finite pose";
   }
+  if (f.pose.x < limits.min_x_m || f.pose.x > limits.max_x_m || f.pose.y < limits.min_y_m ||
+      f.pose.y > limits.max_y_m) {
+    return "pose outside the world";
+  }
   for (const RangeReading& r : f.ranges) {
     if (!std::isfinite(r.angle_rad) || !std::isfinite(r.distance_m) || !std::isfinite(r.max_m) ||
-        r.distance_m < 0.0 || r.max_m <= 0.0) {
+        r.distance_m < 0.0 || r.max_m <= 0.0 || r.distance_m > r.max_m * 1.001 + 0.01) {
       return "bad range reading";
     }
   }
@@ -36,10 +53,14 @@ std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int
     return "num_rays " + std::to_string(f.rays.size()) + " is not the configured " +
            std::to_string(expected_rays);
   }
-  if (!std::isfinite(f.vision_range_m) || f.vision_range_m <= 0.0) return "bad vision range";
+  if (!std::isfinite(f.vision_range_m) || f.vision_range_m <= 0.0 ||
+      f.vision_range_m > limits.max_ray_m) {
+    return "bad vision range";
+  }
   const int num_ids = static_cast<int>(f.robot_ids.size());
   for (const VisionRay& r : f.rays) {
-    if (!std::isfinite(r.angle_rad) || !std::isfinite(r.distance_m) || r.distance_m < 0.0) {
+    if (!std::isfinite(r.angle_rad) || !std::isfinite(r.distance_m) || r.distance_m < 0.0 ||
+        r.distance_m > limits.max_ray_m) {
       return "bad ray";
     }
     switch (r.hit) {
@@ -59,11 +80,11 @@ std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int
   return "";
 }
 
-FrameGate::FrameGate(std::string robot_id, int expected_rays)
-    : robot_id_(std::move(robot_id)), expected_rays_(expected_rays) {}
+FrameGate::FrameGate(std::string robot_id, int expected_rays, FrameLimits limits)
+    : robot_id_(std::move(robot_id)), expected_rays_(expected_rays), limits_(limits) {}
 
 FrameVerdict FrameGate::Admit(const SensorFrame& frame, std::string* why) {
-  std::string reason = ValidateFrame(frame, robot_id_, expected_rays_);
+  std::string reason = ValidateFrame(frame, robot_id_, expected_rays_, limits_);
   FrameVerdict v = FrameVerdict::kAccept;
   if (!reason.empty()) {
     v = FrameVerdict::kMalformed;

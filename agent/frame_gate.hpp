@@ -20,14 +20,28 @@ enum class FrameVerdict {
 
 const char* VerdictName(FrameVerdict v);
 
+// What a plausible frame can hold, from what the robot knows before it starts. Finite but absurd
+// values (a pose a kilometre outside the world, a ray longer than the scanner reaches) would make
+// mapping walk rays for ever, so they are rejected like NaN.
+struct FrameLimits {
+  double min_x_m = -1e300, max_x_m = 1e300, min_y_m = -1e300, max_y_m = 1e300;
+  double max_ray_m = 1e300;  // vision and range-sensor distances
+};
+
+// The world's bounds with a margin of one metre, and the vision range (a range sensor never
+// reaches further than the longer of it and its own maximum).
+FrameLimits LimitsFor(double origin_x_m, double origin_y_m, double width_m, double height_m,
+                      double vision_range_m);
+
 // Empty when the frame is well formed for this robot, else the reason: wrong robot id,
-// non-finite or negative values, a ray count other than `expected_rays`, a robot hit without a
-// valid robot index, an unknown hit kind.
-std::string ValidateFrame(const SensorFrame& frame, const std::string& robot_id, int expected_rays);
+// non-finite or negative values, a pose outside the limits, a distance beyond the limits, a ray
+// count other than `expected_rays`, a robot hit without a valid robot index, an unknown hit kind.
+std::string ValidateFrame(const SensorFrame& frame, const std::string& robot_id, int expected_rays,
+                          const FrameLimits& limits = {});
 
 class FrameGate {
  public:
-  FrameGate(std::string robot_id, int expected_rays);
+  FrameGate(std::string robot_id, int expected_rays, FrameLimits limits = {});
 
   // Classifies and counts the frame; an accepted frame becomes the last answered tick (and
   // latches the nonce if it is the first). `why` receives the reason of a rejection.
@@ -43,6 +57,7 @@ class FrameGate {
  private:
   std::string robot_id_;
   int expected_rays_;
+  FrameLimits limits_;
   bool latched_ = false;
   std::int64_t nonce_ = 0;
   std::int64_t last_tick_ = -1;

@@ -80,6 +80,25 @@ TEST(Firmware, StaleForeignAndMalformedFramesAreIgnoredAndCounted) {
   EXPECT_EQ(fw.Handle(rig.Frame(5)).verdict, FrameVerdict::kAccept);  // still serving
 }
 
+TEST(Firmware, FramesBeyondWhatTheRobotCanSenseAreRejected) {
+  Rig rig;
+  Firmware fw(rig.config);
+  fw.Handle(rig.Frame(0));
+  SensorFrame far_pose = rig.Frame(1);
+  far_pose.pose.x = 1e300;  // finite, but a kilometre-scale ray walk for the mapping task
+  SensorFrame long_ray = rig.Frame(1);
+  long_ray.rays[0].distance_m = 1e9;
+  SensorFrame long_range = rig.Frame(1);
+  long_range.ranges[0].distance_m = 50.0;
+  for (const SensorFrame& f : {far_pose, long_ray, long_range}) {
+    const Firmware::Answer a = fw.Handle(f);
+    EXPECT_EQ(a.verdict, FrameVerdict::kMalformed) << a.why;
+    EXPECT_FALSE(a.command);
+  }
+  EXPECT_EQ(fw.counters().rejected, 3);
+  EXPECT_EQ(fw.Handle(rig.Frame(1)).verdict, FrameVerdict::kAccept);
+}
+
 TEST(Firmware, TheFirstValidFrameLatchesTheNonce) {
   Rig rig;
   Firmware fw(rig.config);

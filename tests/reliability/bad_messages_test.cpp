@@ -260,10 +260,10 @@ TEST(BadMessages, AgentSurvivesNonFiniteAndMalformedFramesAndKeepsAnswering) {
   EXPECT_EQ(evader.Stop(3000ms), 0) << evader.Stderr();
 }
 
-// KNOWN BUG (found by this test, reported to the agent's author): after frames whose pose is
-// finite but far off the map (1e6, -1e9, 1e300 m) pe_agent keeps running but stops answering
-// good frames. Disabled so that the suite stays green; gtest lists it as disabled.
-TEST(BadMessages, DISABLED_AgentKeepsAnsweringAfterFramesWithHugePoses) {
+// Found by this test: frames whose pose is finite but far off the map (1e6, -1e9, 1e300 m) made
+// mapping walk rays for ever and the agent stopped answering. Such frames are now rejected (the
+// world's bounds are part of the agent's configuration) and counted.
+TEST(BadMessages, AgentKeepsAnsweringAfterFramesWithHugePoses) {
   const AgentConfigs cfg = WriteConfigs(ArenaScenario(), "4");
   const std::string url = UniqueLcmUrl();
   RawListener out(url, "MOTOR_E1|TELEMETRY_E1");
@@ -291,8 +291,7 @@ TEST(BadMessages, DISABLED_AgentKeepsAnsweringAfterFramesWithHugePoses) {
   };
   for (int i = 0; i < 5; ++i) ASSERT_TRUE(send_good());
 
-  // Huge but finite poses far off the map are accepted as frames: the agent must neither crash
-  // nor answer with anything but a finite command in [-1, 1].
+  // Huge but finite poses far off the map: the agent must neither crash nor hang.
   for (const double far : {1e6, -1e9, 1e300}) {
     pe::sensor_frame_t f = frame(tick++);
     f.x = far;
