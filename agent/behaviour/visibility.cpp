@@ -172,6 +172,12 @@ void VisibilityField::Build(const OccupancyGrid& belief) {
 }
 
 void VisibilityField::AddBlocked(std::span<const CellIndex> cells) {
+  [[maybe_unused]] const bool done =
+      AddBlockedWithin(cells, std::numeric_limits<std::size_t>::max());
+  assert(done);
+}
+
+bool VisibilityField::AddBlockedWithin(std::span<const CellIndex> cells, std::size_t max_visits) {
   assert(!empty());
   // Brushfire from the new cells: each queue entry carries the obstacle cell it spreads from, and
   // a cell takes it when that is nearer than what it holds (distances only shrink). Only cells
@@ -194,6 +200,7 @@ void VisibilityField::AddBlocked(std::span<const CellIndex> cells) {
   }
   // The blocking ring has distance 0, so the fill never leaves the padded grid.
   for (std::size_t head = 0; head < queue.size(); ++head) {
+    if (head >= max_visits) return false;
     const Item it = queue[head];
     for (int ny = it.y - 1; ny <= it.y + 1; ++ny) {
       for (int nx = it.x - 1; nx <= it.x + 1; ++nx) {
@@ -209,6 +216,7 @@ void VisibilityField::AddBlocked(std::span<const CellIndex> cells) {
       }
     }
   }
+  return true;
 }
 
 bool VisibilityField::Update(const OccupancyGrid& belief) {
@@ -238,7 +246,9 @@ bool VisibilityField::Update(const OccupancyGrid& belief) {
     Build(belief);
     return true;
   }
-  AddBlocked(added);
+  // New walls in open space change large regions (up to the cap around each new cell): past a
+  // budget of visits a rebuild is cheaper, with the same result.
+  if (!AddBlockedWithin(added, dist_.size() / 2)) Build(belief);
   return true;
 }
 
@@ -498,11 +508,26 @@ SeedCandidates::SeedCandidates(const VisibilityField& field, const ReachableSet&
   is_candidate_ = field.ClearMask(seed_clearance_m);
   const std::uint8_t* reached = reach.cells().data();
   for (std::size_t i = 0; i < is_candidate_.size(); ++i) is_candidate_[i] &= reached[i];
+  // Candidates per row instead of a list of cells: a fresh list of a mostly open map is megabytes
+  // of page faults on every re-choose.
+  row_start_.assign(static_cast<std::size_t>(h) + 1, 0);
   for (int iy = 0; iy < h; ++iy) {
     const std::uint8_t* row = is_candidate_.data() + static_cast<std::size_t>(iy) * w;
-    for (int ix = 0; ix < w; ++ix) {
-      if (row[ix]) cells_.push_back({ix, iy});
-    }
+    std::size_t count = 0;
+    for (int ix = 0; ix < w; ++ix) count += row[ix];
+    row_start_[static_cast<std::size_t>(iy) + 1] = row_start_[static_cast<std::size_t>(iy)] + count;
+  }
+}
+
+CellIndex SeedCandidates::Nth(std::size_t k) const {
+  assert(k < size());
+  // The row holding the k-th candidate (row-major order), then the cell in it.
+  const auto it = std::upper_bound(row_start_.begin(), row_start_.end(), k);
+  const int iy = static_cast<int>(it - row_start_.begin()) - 1;
+  std::size_t left = k - row_start_[static_cast<std::size_t>(iy)];
+  const std::uint8_t* row = is_candidate_.data() + static_cast<std::size_t>(iy) * field_->width();
+  for (int ix = 0;; ++ix) {
+    if (row[ix] && left-- == 0) return {ix, iy};
   }
 }
 
@@ -514,11 +539,11 @@ bool SeedCandidates::Contains(const Vec2& p) const {
 
 std::vector<Vec2> SeedCandidates::Uniform(int n, std::mt19937_64& rng) const {
   std::vector<Vec2> seeds;
-  if (cells_.empty()) return seeds;
-  std::uniform_int_distribution<std::size_t> pick(0, cells_.size() - 1);
+  if (empty()) return seeds;
+  std::uniform_int_distribution<std::size_t> pick(0, size() - 1);
   seeds.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const CellIndex c = cells_[pick(rng)];
+    const CellIndex c = Nth(pick(rng));
     seeds.push_back(field_->CellCentre(c.x, c.y));
   }
   return seeds;

@@ -119,6 +119,8 @@ class VisibilityField {
   std::vector<std::uint8_t> ClearMask(double clearance_m) const;
 
  private:
+  // AddBlocked that gives up (returning false, the field half updated) after max_visits cells.
+  bool AddBlockedWithin(std::span<const CellIndex> cells, std::size_t max_visits);
   // Marches n rays; with kBounded, returns false (out partly filled) once the sum of the n
   // lengths is sure to be <= bounds.above or >= bounds.below.
   template <int kLanes, bool kBounded>
@@ -195,8 +197,8 @@ class SeedCandidates {
  public:
   SeedCandidates(const VisibilityField& field, const ReachableSet& reach, double seed_clearance_m);
 
-  bool empty() const { return cells_.empty(); }
-  std::size_t size() const { return cells_.size(); }
+  bool empty() const { return size() == 0; }
+  std::size_t size() const { return row_start_.empty() ? 0 : row_start_.back(); }
   bool Contains(const Vec2& p) const;
 
   // n seeds drawn uniformly (with replacement) over all candidate cells; seeds are cell centres.
@@ -208,7 +210,10 @@ class SeedCandidates {
  private:
   const VisibilityField* field_;
   std::vector<std::uint8_t> is_candidate_;
-  std::vector<CellIndex> cells_;
+  std::vector<std::size_t> row_start_;  // candidates before each row (height + 1 entries)
+
+  // The k-th candidate cell in row-major order.
+  CellIndex Nth(std::size_t k) const;
 };
 
 struct VisibilityChoice {

@@ -335,6 +335,22 @@ TEST(VisibilityTest, IncrementalUpdateAgreesWithARebuild) {
   EXPECT_FALSE(field.Update(g));  // nothing new
 }
 
+TEST(VisibilityTest, ANewWallInOpenSpaceGivesTheSameFieldAsARebuild) {
+  // Large changed regions: the update gives up on the local fill and rebuilds.
+  OccupancyGrid g = Box(300, 300, Cell::kUnknown);
+  VisibilityField field(g);
+  FillRect(g, 20, 150, 280, 150, Cell::kOccupied);
+  FillRect(g, 150, 20, 150, 280, Cell::kOccupied);
+  EXPECT_TRUE(field.Update(g));
+  const VisibilityField rebuilt(g);
+  EXPECT_EQ(field.fingerprint(), rebuilt.fingerprint());
+  for (int iy = 0; iy < g.height(); ++iy) {
+    for (int ix = 0; ix < g.width(); ++ix) {
+      ASSERT_NEAR(field.ClearanceM(ix, iy), rebuilt.ClearanceM(ix, iy), 1e-6) << ix << "," << iy;
+    }
+  }
+}
+
 TEST(VisibilityTest, ClearedCellsAndOtherGeometryRebuild) {
   OccupancyGrid g = Box(100, 100);
   FillRect(g, 40, 40, 60, 60, Cell::kOccupied);
