@@ -136,7 +136,7 @@ TEST(ProcessDeath, SigintToPeRunEndsEverythingItStarted) {
   for (const auto& p : EpisodeProcesses(url)) {
     if (p.kind != "pe_run") kinds.insert(p.kind);
   }
-  EXPECT_EQ(kinds, (std::multiset<std::string>{"lcm-logger", "pe_agent", "pe_agent", "pe_sim"}))
+  EXPECT_EQ(kinds, (std::multiset<std::string>{"pe_log", "pe_agent", "pe_agent", "pe_sim"}))
       << Describe(EpisodeProcesses(url));
   run.Signal(SIGINT);
   const auto code = run.Wait(15s);

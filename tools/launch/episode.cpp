@@ -71,11 +71,14 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
 
   std::unique_ptr<ChildProcess> logger;
   if (!request.log_path.empty()) {
-    logger = std::make_unique<ChildProcess>(
-        std::vector<std::string>{"lcm-logger", "--quiet", "--force", "--lcm-url=" + result.lcm_url,
-                                 request.log_path},
-        dir + "/logger.out", dir + "/logger.err");
-    // lcm-logger gives no ready signal; the simulator's start-up handshake repeats tick 0, and
+    const std::vector<std::string> argv =
+        request.logger == "lcm-logger"
+            ? std::vector<std::string>{"lcm-logger", "--quiet", "--force",
+                                       "--lcm-url=" + result.lcm_url, request.log_path}
+            : std::vector<std::string>{Sibling("pe_log"), "record", request.log_path, "--lcm-url",
+                                       result.lcm_url};
+    logger = std::make_unique<ChildProcess>(argv, dir + "/logger.out", dir + "/logger.err");
+    // Neither logger gives a ready signal; the simulator's start-up handshake repeats tick 0, and
     // PROVENANCE is sent again at the end, so a short head start is enough.
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Runs one episode as real processes: pe_sim and one pe_agent per robot (and lcm-logger with a
+// Runs one episode as real processes: pe_sim and one pe_agent per robot (and a logger with a
 // log file), all on an LCM URL of their own, and returns the simulator's result line.
 
 #include <atomic>
@@ -19,8 +19,12 @@ struct EpisodeRequest {
   std::string mode = "lockstep";     // lockstep | realtime
   double speed = 1.0;                // real-time speed factor
   std::string lcm_url;               // "" = a fresh URL (own port, ttl=0)
-  std::string log_path;              // "" = no lcm-logger
-  std::string work_dir;              // configs and process output; "" = a temporary folder
+  std::string log_path;              // "" = no log
+  // Who records the log: "pe_log" (`pe_log record`, lossless: a deep subscription queue) or
+  // "lcm-logger" (Debian's, whose 30-message queue drops messages of a fast lockstep episode).
+  // Both write LCM's log-file format, so lcm-logplayer and pe_log read either.
+  std::string logger = "pe_log";
+  std::string work_dir;  // configs and process output; "" = a temporary folder
   bool keep_work_dir = false;
   // Record the episode into work_dir: pe_sim's ground truth (truth.csv) and each agent's own
   // account (summary_<id>.json: time per behaviour, first sighting, predictions).

@@ -36,7 +36,11 @@ int main(int argc, char** argv) {
   app.add_option("--speed", request.speed, "Real-time speed factor")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
-  app.add_option("--log", request.log_path, "Record every channel with lcm-logger to this file");
+  app.add_option("--log", request.log_path, "Record every channel to this LCM log file");
+  app.add_option("--logger", request.logger,
+                 "Recorder for --log: pe_log (lossless) or lcm-logger (drops under load)")
+      ->check(CLI::IsMember({"pe_log", "lcm-logger"}))
+      ->capture_default_str();
   app.add_option("--lcm-url", request.lcm_url, "LCM URL (default: a fresh port, ttl=0)");
   app.add_option("--work-dir", request.work_dir, "Keep configurations and process output here");
   app.add_flag("--record", request.record,
