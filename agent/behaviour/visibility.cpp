@@ -39,6 +39,8 @@ struct StepTable {
   }
 };
 constexpr StepTable kStepTable;
+// Rays per bounded march (BoundedScore marches in chunks of this many).
+constexpr std::size_t kMaxBoundedRays = 256;
 
 // One-dimensional squared distance transform of f into d (Felzenszwalb & Huttenlocher 2012).
 void Edt1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& v,
@@ -295,9 +297,23 @@ bool VisibilityField::March(const Vec2& origin, const RayConst* rays, std::size_
     for (std::size_t i = 0; i < n; ++i) out[i] = 0.0;
     return !kBounded || bounds.above < 0.0;
   }
-  // Bounds on the sum: the finished rays' lengths plus at most max_range_m per unfinished ray.
+  // Bounds on the sum: the finished rays' lengths plus, per unfinished ray, what it can reach at
+  // most: max_range_m or the map's edge (the blocking ring), whichever is nearer.
   double done_sum = 0.0;
-  std::size_t unfinished = n;
+  double unfinished_cap = 0.0;
+  std::array<double, kMaxBoundedRays> cap_m;
+  if constexpr (kBounded) {
+    assert(n <= kMaxBoundedRays);
+    const double w = width_;
+    const double h = height_;
+    for (std::size_t i = 0; i < n; ++i) {
+      const RayConst& r = rays[i];
+      const double edge =
+          std::min((1.0 + w * r.off_x - gx) * r.sinv_x, (1.0 + h * r.off_y - gy) * r.sinv_y);
+      cap_m[i] = std::clamp(edge * res_m_, 0.0, max_range_m);
+      unfinished_cap += cap_m[i];
+    }
+  }
   const std::uint8_t* step = step_.data();
   const double* step_cells = kStepTable.cells.data();
   std::array<double, kLanes> t;
@@ -334,9 +350,8 @@ bool VisibilityField::March(const Vec2& origin, const RayConst* rays, std::size_
       out[ray[k]] = length;
       if constexpr (kBounded) {
         done_sum += length;
-        --unfinished;
-        if (done_sum + static_cast<double>(unfinished) * max_range_m <= bounds.above ||
-            done_sum >= bounds.below) {
+        unfinished_cap -= cap_m[ray[k]];
+        if (done_sum + unfinished_cap <= bounds.above || done_sum >= bounds.below) {
           return false;
         }
       }
@@ -378,7 +393,7 @@ double VisibilityField::Score(const Vec2& p, const RayTable& table, double max_r
 std::optional<double> VisibilityField::BoundedScore(const Vec2& p, const RayTable& table,
                                                     double max_range_m, ScoreBounds bounds) const {
   // Lengths are summed in ray order after marching, so that a score does not depend on the bounds.
-  constexpr std::size_t kChunk = 256;
+  constexpr std::size_t kChunk = kMaxBoundedRays;
   std::array<double, kChunk> lengths;
   double sum = 0.0;
   const std::vector<RayConst>& rays = table.rays();
@@ -576,21 +591,34 @@ std::vector<Vec2> SeedCandidates::InDisc(const Vec2& centre, double radius_m, in
 
 namespace {
 
-// The best seed by `maximise` (else minimise). Seeds that cannot beat the best so far are given up
-// part way (exact: the same choice and score as scoring every seed in full).
+// The best seed by `maximise` (else minimise); ties go to the seed drawn first. Seeds that cannot
+// beat the best so far are given up part way: exact, the same choice and score as scoring every
+// seed in full. Seeds are scored in order of clearance (open seeds first when maximising), which
+// tends to find a strong seed early and give up on more of the rest.
 std::optional<VisibilityChoice> BestOf(const VisibilityField& field, std::span<const Vec2> seeds,
                                        const SeedSettings& settings, bool maximise) {
   if (seeds.empty()) return std::nullopt;
   const RayTable table(RayDirections(settings.rays));
+  std::vector<std::pair<double, std::size_t>> order;
+  order.reserve(seeds.size());
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    const double c = field.ClearanceM(seeds[i]);
+    order.emplace_back(maximise ? -c : c, i);
+  }
+  std::sort(order.begin(), order.end());
   std::optional<VisibilityChoice> best;
-  for (const Vec2& seed : seeds) {
+  std::size_t best_index = 0;
+  for (const auto& [key, i] : order) {
     ScoreBounds bounds;
     if (best) (maximise ? bounds.above : bounds.below) = best->score;
     const std::optional<double> score =
-        field.BoundedScore(seed, table, settings.max_range_m, bounds);
+        field.BoundedScore(seeds[i], table, settings.max_range_m, bounds);
     if (!score) continue;
-    if (!best || (maximise ? *score > best->score : *score < best->score)) {
-      best = VisibilityChoice{seed, *score};
+    const bool wins = !best || (maximise ? *score > best->score : *score < best->score) ||
+                      (*score == best->score && i < best_index);
+    if (wins) {
+      best = VisibilityChoice{seeds[i], *score};
+      best_index = i;
     }
   }
   return best;
