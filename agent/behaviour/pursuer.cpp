@@ -86,6 +86,7 @@ void PursuerBehaviour::UpdateSeed(const BehaviourInput& in) {
   if (!rechoose_.Ready(in.now_s)) return;
   rechoose_.Fire(in.now_s);
   const bool map_changed = fields_.Update(in.belief);
+  if (settings_.unknown_weight > 0.0) BuildUnknownTable(in.belief);
   const VisibilityField& field = fields_.field();
   const SeedSettings& ss = settings_.seeds;
   const SeedCandidates& cands = candidates_.Update(field, in.pose.position(), ss);
@@ -128,7 +129,50 @@ std::optional<VisibilityChoice> PursuerBehaviour::Choose(const SeedCandidates& c
     return SmartSeeding(field, cands, track_.last().position, predicted, settings_.seeds,
                         settings_.smart, rng_);
   }
-  return MaxVisibility(field, cands, settings_.seeds, rng_);
+  if (settings_.unknown_weight <= 0.0) return MaxVisibility(field, cands, settings_.seeds, rng_);
+  std::optional<VisibilityChoice> best;
+  for (const Vec2& p : cands.Uniform(settings_.seeds.num_seeds, rng_)) {
+    const double score = ExploreScore(p);
+    if (!best || score > best->score) best = VisibilityChoice{p, score};
+  }
+  return best;
+}
+
+void PursuerBehaviour::BuildUnknownTable(const OccupancyGrid& belief) {
+  sat_width_ = belief.width();
+  sat_height_ = belief.height();
+  sat_resolution_m_ = belief.resolution_m();
+  sat_origin_ = belief.origin();
+  const int w1 = sat_width_ + 1;
+  unknown_sat_.assign(static_cast<std::size_t>(w1) * (sat_height_ + 1), 0);
+  for (int y = 0; y < sat_height_; ++y) {
+    int row = 0;
+    for (int x = 0; x < sat_width_; ++x) {
+      row += belief.At(x, y) == Cell::kUnknown;
+      unknown_sat_[(y + 1) * w1 + x + 1] = unknown_sat_[y * w1 + x + 1] + row;
+    }
+  }
+}
+
+double PursuerBehaviour::UnknownShare(const Vec2& p) const {
+  if (unknown_sat_.empty()) return 0.0;
+  const double r_cells = settings_.seeds.max_range_m / sat_resolution_m_;
+  const double cx = (p.x() - sat_origin_.x()) / sat_resolution_m_;
+  const double cy = (p.y() - sat_origin_.y()) / sat_resolution_m_;
+  const int x0 = std::clamp(static_cast<int>(cx - r_cells), 0, sat_width_);
+  const int x1 = std::clamp(static_cast<int>(cx + r_cells), 0, sat_width_);
+  const int y0 = std::clamp(static_cast<int>(cy - r_cells), 0, sat_height_);
+  const int y1 = std::clamp(static_cast<int>(cy + r_cells), 0, sat_height_);
+  const int w1 = sat_width_ + 1;
+  const int unknown = unknown_sat_[y1 * w1 + x1] - unknown_sat_[y0 * w1 + x1] -
+                      unknown_sat_[y1 * w1 + x0] + unknown_sat_[y0 * w1 + x0];
+  return unknown / (4.0 * r_cells * r_cells);  // of the full window, off-map parts included
+}
+
+double PursuerBehaviour::ExploreScore(const Vec2& p) const {
+  const SeedSettings& ss = settings_.seeds;
+  return fields_.field().Score(p, ss.rays, ss.max_range_m) +
+         settings_.unknown_weight * ss.rays * ss.max_range_m * UnknownShare(p);
 }
 
 double PursuerBehaviour::Rescore(const Vec2& target) const {
@@ -139,7 +183,9 @@ double PursuerBehaviour::Rescore(const Vec2& target) const {
         MakeWatchPoints(field, track_.last().position, predicted, settings_.smart);
     return SmartSeedingScore(field, target, w.points, w.weights, settings_.seeds);
   }
-  return field.Score(target, settings_.seeds.rays, settings_.seeds.max_range_m);
+  return settings_.unknown_weight > 0.0
+             ? ExploreScore(target)
+             : field.Score(target, settings_.seeds.rays, settings_.seeds.max_range_m);
 }
 
 std::vector<Vec2> PursuerBehaviour::PredictedPoints(double now_s) const {

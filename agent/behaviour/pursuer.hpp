@@ -37,6 +37,11 @@ struct PursuerSettings {
   double smart_seeding_timeout_s = 10.0;  // (0, 120] then explore
   double random_walk_s = 2.0;             // (0, 30] length of a random walk
   std::uint64_t seed = 1;                 // RNG seed (seed placement)
+  // [0, 10] explore: weight of the unknown area near a seed (the share of unknown cells within
+  // the scanner's range, in units of a full set of rays at full range). In open country every
+  // seed's rays saturate at the range, Algorithm 3's sum ties everywhere and the far corners are
+  // never visited; this term makes unexplored ground look "more visible", as the paper intends.
+  double unknown_weight = 0.5;
   // Ablation switches (both on in the paper). use_prediction off: pursue the last sighting and
   // seed without predicted points. smart_seeding off: explore (uniform seeds) once sight is lost.
   bool use_prediction = true;
@@ -66,10 +71,20 @@ class PursuerBehaviour {
   void UpdateSeed(const BehaviourInput& in);
   std::optional<VisibilityChoice> Choose(const SeedCandidates& cands);
   double Rescore(const Vec2& target) const;
+  // Algorithm 3's score plus the unknown-area term (explore mode).
+  double ExploreScore(const Vec2& p) const;
+  // Summed-area table of the belief's unknown cells, rebuilt at each re-choose.
+  void BuildUnknownTable(const OccupancyGrid& belief);
+  double UnknownShare(const Vec2& p) const;
   std::vector<Vec2> PredictedPoints(double now_s) const;
   std::optional<Vec2> PursueGoal(const Prediction& p, const OccupancyGrid& belief) const;
 
   PursuerSettings settings_;
+  std::vector<int> unknown_sat_;  // (width + 1) x (height + 1)
+  int sat_width_ = 0;
+  int sat_height_ = 0;
+  double sat_resolution_m_ = 1.0;
+  Vec2 sat_origin_ = Vec2::Zero();
   std::mt19937_64 rng_;
   ModeClock clock_;
   RateLimit rechoose_;
