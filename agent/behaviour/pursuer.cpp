@@ -130,12 +130,9 @@ std::optional<VisibilityChoice> PursuerBehaviour::Choose(const SeedCandidates& c
                         settings_.smart, rng_);
   }
   if (settings_.unknown_weight <= 0.0) return MaxVisibility(field, cands, settings_.seeds, rng_);
-  std::optional<VisibilityChoice> best;
-  for (const Vec2& p : cands.Uniform(settings_.seeds.num_seeds, rng_)) {
-    const double score = ExploreScore(p);
-    if (!best || score > best->score) best = VisibilityChoice{p, score};
-  }
-  return best;
+  // ExploreScore for every seed, with the pruned scoring (the same choice, much cheaper).
+  return MaxVisibility(field, cands, settings_.seeds, rng_,
+                       [this](const Vec2& p) { return UnknownBonus(p); });
 }
 
 void PursuerBehaviour::BuildUnknownTable(const OccupancyGrid& belief) {
@@ -169,10 +166,14 @@ double PursuerBehaviour::UnknownShare(const Vec2& p) const {
   return unknown / (4.0 * r_cells * r_cells);  // of the full window, off-map parts included
 }
 
+double PursuerBehaviour::UnknownBonus(const Vec2& p) const {
+  const SeedSettings& ss = settings_.seeds;
+  return settings_.unknown_weight * ss.rays * ss.max_range_m * UnknownShare(p);
+}
+
 double PursuerBehaviour::ExploreScore(const Vec2& p) const {
   const SeedSettings& ss = settings_.seeds;
-  return fields_.field().Score(p, ss.rays, ss.max_range_m) +
-         settings_.unknown_weight * ss.rays * ss.max_range_m * UnknownShare(p);
+  return fields_.field().Score(p, ss.rays, ss.max_range_m) + UnknownBonus(p);
 }
 
 double PursuerBehaviour::Rescore(const Vec2& target) const {

@@ -73,6 +73,7 @@ class PursuerBehaviour {
   double Rescore(const Vec2& target) const;
   // Algorithm 3's score plus the unknown-area term (explore mode).
   double ExploreScore(const Vec2& p) const;
+  double UnknownBonus(const Vec2& p) const;  // the unknown-area term of ExploreScore
   // Summed-area table of the belief's unknown cells, rebuilt at each re-choose.
   void BuildUnknownTable(const OccupancyGrid& belief);
   double UnknownShare(const Vec2& p) const;

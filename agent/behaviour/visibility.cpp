@@ -596,7 +596,8 @@ namespace {
 // seed in full. Seeds are scored in order of clearance (open seeds first when maximising), which
 // tends to find a strong seed early and give up on more of the rest.
 std::optional<VisibilityChoice> BestOf(const VisibilityField& field, std::span<const Vec2> seeds,
-                                       const SeedSettings& settings, bool maximise) {
+                                       const SeedSettings& settings, bool maximise,
+                                       const SeedBonus& bonus = {}) {
   if (seeds.empty()) return std::nullopt;
   const RayTable table(RayDirections(settings.rays));
   std::vector<std::pair<double, std::size_t>> order;
@@ -609,11 +610,13 @@ std::optional<VisibilityChoice> BestOf(const VisibilityField& field, std::span<c
   std::optional<VisibilityChoice> best;
   std::size_t best_index = 0;
   for (const auto& [key, i] : order) {
+    const double extra = bonus ? bonus(seeds[i]) : 0.0;
     ScoreBounds bounds;
-    if (best) (maximise ? bounds.above : bounds.below) = best->score;
-    const std::optional<double> score =
+    if (best) (maximise ? bounds.above : bounds.below) = best->score - extra;
+    const std::optional<double> rays_sum =
         field.BoundedScore(seeds[i], table, settings.max_range_m, bounds);
-    if (!score) continue;
+    if (!rays_sum) continue;
+    const std::optional<double> score = bonus ? *rays_sum + extra : *rays_sum;
     const bool wins = !best || (maximise ? *score > best->score : *score < best->score) ||
                       (*score == best->score && i < best_index);
     if (wins) {
@@ -631,6 +634,14 @@ std::optional<VisibilityChoice> MaxVisibility(const VisibilityField& field,
                                               const SeedSettings& settings, std::mt19937_64& rng) {
   const std::vector<Vec2> seeds = candidates.Uniform(settings.num_seeds, rng);
   return BestOf(field, seeds, settings, /*maximise=*/true);
+}
+
+std::optional<VisibilityChoice> MaxVisibility(const VisibilityField& field,
+                                              const SeedCandidates& candidates,
+                                              const SeedSettings& settings, std::mt19937_64& rng,
+                                              const SeedBonus& bonus) {
+  const std::vector<Vec2> seeds = candidates.Uniform(settings.num_seeds, rng);
+  return BestOf(field, seeds, settings, /*maximise=*/true, bonus);
 }
 
 std::optional<VisibilityChoice> MinVisibility(const VisibilityField& field,

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <random>
@@ -226,6 +227,14 @@ struct VisibilityChoice {
 std::optional<VisibilityChoice> MaxVisibility(const VisibilityField& field,
                                               const SeedCandidates& candidates,
                                               const SeedSettings& settings, std::mt19937_64& rng);
+// Algorithm 3 with a per-seed bonus added to the sum of ray lengths (the pursuer's unknown-area
+// term): the same seeds, the same tie rule (the seed drawn first), the same result as scoring each
+// seed in full as Score(...) + bonus(seed).
+using SeedBonus = std::function<double(const Vec2&)>;
+std::optional<VisibilityChoice> MaxVisibility(const VisibilityField& field,
+                                              const SeedCandidates& candidates,
+                                              const SeedSettings& settings, std::mt19937_64& rng,
+                                              const SeedBonus& bonus);
 // The evader's evade: the same seeds, the least visible one. When radius_m > 0 only seeds within
 // radius_m of centre are drawn.
 std::optional<VisibilityChoice> MinVisibility(const VisibilityField& field,

@@ -417,6 +417,24 @@ TEST(VisibilityTest, MaxVisibilityChoosesTheBestScoredSeed) {
     }
     EXPECT_EQ(best->score, top);
     EXPECT_EQ(best->point, top_point);
+    // With a per-seed bonus (as the pursuer's unknown-area term): the same as in full.
+    const auto bonus = [](const Vec2& p) { return 40.0 * p.x(); };
+    std::mt19937_64 rng2(seed);
+    std::mt19937_64 same2(seed);
+    const auto with_bonus = MaxVisibility(field, cands, settings, rng2, bonus);
+    ASSERT_TRUE(with_bonus.has_value());
+    double top2 = -1.0;
+    Vec2 top2_point = Vec2::Zero();
+    for (const Vec2& p : cands.Uniform(settings.num_seeds, same2)) {
+      const double s = field.Score(p, settings.rays, settings.max_range_m) + bonus(p);
+      if (s > top2) {
+        top2 = s;
+        top2_point = p;
+      }
+    }
+    EXPECT_EQ(with_bonus->score, top2);
+    EXPECT_EQ(with_bonus->point, top2_point);
+    EXPECT_NE(with_bonus->point, best->point);  // the bonus matters on this map
   }
 }
 
