@@ -24,6 +24,9 @@ if(PE_WERROR)
   add_compile_options(-Werror)
 endif()
 if(PE_SANITIZE)
+  # GCC 12's -Wmaybe-uninitialized misfires under the sanitizers' instrumentation (std::optional
+  # of an Eigen vector, std::regex); the Release build keeps the warning as an error.
+  add_compile_options(-Wno-maybe-uninitialized)
   # No vptr check: LCM 1.3.1's member-function subscriptions (used by the agent's driver and the
   # tests' listeners) fail it inside LCM's own header (see lcm_bridge.cpp).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
