@@ -1,6 +1,7 @@
 // pe_bench_lockstep [SCENARIO] [--episodes N]: plays whole lockstep episodes with all three
 // processes over LCM and prints, per episode and as a last JSON line, the real-time factor
-// (simulated seconds per wall second) and the median tick round trip that pe_sim measured.
+// (simulated seconds per wall second) and the tick round trip (wall time per lockstep tick: frames
+// out, both agents' tasks, commands back, physics), medians over the episodes.
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -57,8 +58,9 @@ int main(int argc, char** argv) {
       }
       const double sim_s = r.sim.value("sim_time_s", 0.0);
       rtf.push_back(sim_s / r.wall_time_s);
-      rtt_us.push_back(r.sim.value("tick_rtt_us_median", 0.0));
-      settings["tick_hz"] = r.sim.value("tick_hz", 0.0);
+      const double ticks = r.sim.value("ticks", 0.0);
+      rtt_us.push_back(ticks > 0 ? 1e6 * r.wall_time_s / ticks : 0.0);
+      settings["tick_hz"] = sim_s > 0 ? ticks / sim_s : 0.0;
       std::cout << "seed " << r.seed << ": " << r.outcome << ", " << sim_s << " s simulated in "
                 << r.wall_time_s << " s wall, rtf " << rtf.back() << ", tick rtt " << rtt_us.back()
                 << " us" << std::endl;
