@@ -20,8 +20,10 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   return x ^ (x >> 31);
 }
 
-agent::AgentConfig FromScenario(const Scenario& s, const RobotSpec& robot,
-                                const OccupancyGrid& grid, std::int64_t episode_seed) {
+}  // namespace
+
+agent::AgentConfig AgentConfigFor(const Scenario& s, const RobotSpec& robot,
+                                  const OccupancyGrid& grid, std::int64_t episode_seed) {
   agent::AgentConfig c;
   c.robot_id = robot.id;
   c.role = robot.role == Role::kPursuer ? agent::Role::kPursuer : agent::Role::kEvader;
@@ -41,6 +43,8 @@ agent::AgentConfig FromScenario(const Scenario& s, const RobotSpec& robot,
   c.seed = AgentSeed(episode_seed, robot.id);
   return c;
 }
+
+namespace {
 
 // Applies "section.key" -> YAML value overrides and validates the result like pe_agent will.
 std::string ApplyOverrides(const std::string& yaml_text,
@@ -87,7 +91,7 @@ WrittenConfigs WriteAgentConfigs(const std::string& scenario_path, std::optional
   WrittenConfigs written;
   written.seed = seed.value_or(static_cast<std::int64_t>(scenario.seed));
   for (const RobotSpec& robot : scenario.robots) {
-    const agent::AgentConfig config = FromScenario(scenario, robot, map.grid, written.seed);
+    const agent::AgentConfig config = AgentConfigFor(scenario, robot, map.grid, written.seed);
     const std::string path =
         (std::filesystem::path(dir) / ("agent_" + robot.id + ".yaml")).string();
     const std::string text = ApplyOverrides(agent::AgentConfigToYaml(config), overrides);

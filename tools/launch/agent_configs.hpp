@@ -10,6 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "agent/config.hpp"
+#include "common/grid.hpp"
+#include "common/scenario.hpp"
+
 namespace pe::launch {
 
 struct AgentConfigFile {
@@ -26,6 +30,11 @@ struct WrittenConfigs {
 // Each agent's seed is derived from the episode seed and its id, so that agents never share a
 // random stream and an episode is reproducible from its seed alone.
 std::uint64_t AgentSeed(std::int64_t episode_seed, const std::string& robot_id);
+
+// What `robot` of the scenario knows before it starts: its body, sensors, the world's bounds and
+// resolution (not its content), the evader's goal, its seed. In-process tools use it directly.
+agent::AgentConfig AgentConfigFor(const Scenario& scenario, const RobotSpec& robot,
+                                  const OccupancyGrid& grid, std::int64_t episode_seed);
 
 // `overrides` maps "section.key" (e.g. "planner.cycles_per_tick") to a YAML value applied to every
 // agent's configuration. Throws InputError for a bad scenario or override.

@@ -38,6 +38,7 @@
 #include "common/map_io.hpp"
 #include "common/scenario.hpp"
 #include "simulator/simulation.hpp"
+#include "tools/launch/agent_configs.hpp"
 
 namespace pe::bench {
 namespace {
@@ -114,39 +115,6 @@ class TimedBehaviour : public agent::Behaviour {
   std::vector<double>& ms_;
 };
 
-// The agent's seed from the episode seed and its id, as tools/launch's AgentSeed derives it (kept
-// here so that this benchmark does not depend on the launcher library).
-std::uint64_t AgentSeed(std::int64_t episode_seed, const std::string& robot_id) {
-  const auto mix = [](std::uint64_t x) {
-    x += 0x9e3779b97f4a7c15ULL;
-    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-    return x ^ (x >> 31);
-  };
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a of the id
-  for (const char ch : robot_id) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
-  return mix(static_cast<std::uint64_t>(episode_seed) ^ mix(h));
-}
-
-// What the pursuer knows before it starts, as the launcher writes it (tools/launch).
-agent::AgentConfig PursuerConfig(const Scenario& s, const OccupancyGrid& grid, std::int64_t seed) {
-  const RobotSpec& robot = s.robots[static_cast<std::size_t>(s.pursuer_index())];
-  agent::AgentConfig c;
-  c.robot_id = robot.id;
-  c.role = agent::Role::kPursuer;
-  c.footprint = robot.shape;
-  c.max_wheel_speed_mps = robot.max_wheel_speed_mps;
-  for (int i = 0; i < 3; ++i) {
-    c.range_sensors[i] = {RadToDeg(s.sensors.range_angles_rad[i]), s.sensors.range_max_m[i]};
-  }
-  c.vision = {RadToDeg(s.sensors.vision_fov_rad), s.sensors.vision_rays, s.sensors.vision_range_m};
-  c.world = {grid.width_m(), grid.height_m(), grid.resolution_m(), grid.origin().x(),
-             grid.origin().y()};
-  c.timing.tick_hz = s.tick_hz;
-  c.seed = AgentSeed(seed, robot.id);
-  return c;
-}
-
 agent::FirmwareParts PartsFor(Method m, const agent::AgentConfig& config) {
   switch (m) {
     case Method::kOurs:
@@ -201,7 +169,8 @@ struct Run {
 
 Run RunOne(Method m, const Scenario& scenario, const OccupancyGrid& truth, std::size_t free_cells,
            std::int64_t seed, int ticks, int sample_every_ticks) {
-  const agent::AgentConfig config = PursuerConfig(scenario, truth, seed);
+  const agent::AgentConfig config = launch::AgentConfigFor(
+      scenario, scenario.robots[static_cast<std::size_t>(scenario.pursuer_index())], truth, seed);
   Run run;
   agent::FirmwareParts parts = PartsFor(m, config);
   parts.behaviour = std::make_unique<TimedBehaviour>(std::move(parts.behaviour), run.behaviour_ms);
