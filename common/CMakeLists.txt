@@ -10,6 +10,10 @@ target_sources(pe_common PRIVATE scenario.cpp)
 # pe_mapio: map pictures + YAML -> OccupancyGrid. Needs OpenCV, so it is kept out of pe_common
 # (the agent must not need OpenCV).
 pkg_check_modules(GLIB REQUIRED IMPORTED_TARGET glib-2.0)
-add_library(pe_mapio STATIC map_io.cpp)
-target_link_libraries(pe_mapio PUBLIC pe_common opencv::core opencv::imgproc opencv::imgcodecs
-  PRIVATE PkgConfig::GLIB)
+# Pictures are decoded with libpng and libjpeg, not OpenCV's imgcodecs, whose ~120 dependent
+# libraries made every pe_sim start cost ~190 ms (common/picture_io.hpp).
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
+add_library(pe_mapio STATIC map_io.cpp picture_io.cpp)
+target_link_libraries(pe_mapio PUBLIC pe_common opencv::core opencv::imgproc
+  PRIVATE PkgConfig::GLIB PNG::PNG JPEG::JPEG)

@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "common/input_error.hpp"
+#include "common/picture_io.hpp"
 #include "common/yaml_fields.hpp"
 
 namespace pe {
@@ -172,10 +172,9 @@ MapData LoadMap(const std::string& yaml_path) {
   if (!std::filesystem::exists(map.image_path)) {
     throw InputError(y.Where("image") + ": picture '" + map.image_path + "' not found");
   }
-  map.picture_bgr = cv::imread(map.image_path, cv::IMREAD_COLOR);
-  if (map.picture_bgr.empty()) {
-    throw InputError(y.Where("image") + ": cannot decode picture '" + map.image_path +
-                     "' (PNG or JPEG expected)");
+  std::string why;
+  if (!ReadPictureBgr(map.image_path, &map.picture_bgr, &why)) {
+    throw InputError(y.Where("image") + ": cannot decode picture '" + map.image_path + "': " + why);
   }
   map.image_sha256 = Sha256OfFile(map.image_path);
   map.grid = ClassifyPicture(map.picture_bgr, resolution_m, Vec2(origin[0], origin[1]),

@@ -1,5 +1,5 @@
 # Simulator: physics, sensors, episode rules, map/scenario loading, messages (fast, no processes).
-pe_add_gtest(test_sim_unit physics_test.cpp map_io_test.cpp scenario_test.cpp messages_test.cpp
+pe_add_gtest(test_sim_unit physics_test.cpp map_io_test.cpp picture_io_test.cpp scenario_test.cpp messages_test.cpp
   clock_test.cpp
   LIBS pe_simcore pe_mapio pe_mapgen_lib pe_test_support opencv::imgcodecs)
 
