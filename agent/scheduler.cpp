@@ -49,6 +49,7 @@ void Scheduler::Tick(std::int64_t utime_us, AgentState& state) {
     ++s.runs;
     s.last_run_us = run_us;
     s.max_run_us = std::max(s.max_run_us, run_us);
+    s.total_run_us += run_us;
     if (run_us > static_cast<double>(e.period_us)) ++s.overruns;
   }
 }

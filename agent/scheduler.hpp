@@ -23,6 +23,7 @@ struct TaskStatus {
   std::int64_t runs = 0;
   double last_run_us = 0.0;
   double max_run_us = 0.0;
+  double total_run_us = 0.0;  // over all runs: mean = total / runs
   std::int64_t overruns = 0;  // runs that took longer than the period
 };
 

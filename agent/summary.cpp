@@ -34,6 +34,18 @@ std::string SummaryJson(const Firmware& fw) {
                  {"foreign", c.foreign},
                  {"repeated", c.repeated},
                  {"stale", c.stale}};
+  // Wall-clock figures of each task (status only: they vary from run to run).
+  nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
+  for (const TaskStatus& t : fw.task_status()) {
+    tasks.push_back(
+        {{"name", t.name},
+         {"period_s", t.period_s},
+         {"runs", t.runs},
+         {"mean_run_us", t.runs > 0 ? t.total_run_us / static_cast<double>(t.runs) : 0.0},
+         {"max_run_us", t.max_run_us},
+         {"overruns", t.overruns}});
+  }
+  j["tasks"] = tasks;
   return j.dump() + "\n";
 }
 

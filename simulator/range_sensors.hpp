@@ -9,8 +9,8 @@
 
 namespace pe::sim {
 
-std::array<double, 3> SenseRanges(const OccupancyGrid& grid, const RobotTargets& robots, int self,
-                                  const Pose2& pose, const TriangleShape& shape,
+std::array<double, 3> SenseRanges(const StaticRayCaster& caster, const RobotTargets& robots,
+                                  int self, const Pose2& pose, const TriangleShape& shape,
                                   const SensorSpec& sensors);
 
 }  // namespace pe::sim

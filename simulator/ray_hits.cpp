@@ -4,10 +4,10 @@
 
 namespace pe::sim {
 
-RayHit CastSensorRay(const OccupancyGrid& grid, const RobotTargets& robots, int self,
+RayHit CastSensorRay(const StaticRayCaster& caster, const RobotTargets& robots, int self,
                      const Vec2& origin, const Vec2& dir, double max_range_m) {
   RayHit hit;
-  hit.distance_m = CastRay(grid, origin, dir, max_range_m);
+  hit.distance_m = caster.Cast(origin, dir, max_range_m);
   hit.kind = hit.distance_m < max_range_m ? HitKind::kObstacle : HitKind::kNothing;
   const std::vector<Triangle>& tris = *robots.footprints;
   for (std::size_t j = 0; j < tris.size(); ++j) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/grid.hpp"
+#include "common/ray_caster.hpp"
 #include "common/scenario.hpp"
 
 namespace pe::sim {
@@ -26,7 +27,7 @@ struct RobotTargets {
 };
 
 // Casts from `origin` along the unit `dir` up to `max_range_m`, skipping robot `self`.
-RayHit CastSensorRay(const OccupancyGrid& grid, const RobotTargets& robots, int self,
+RayHit CastSensorRay(const StaticRayCaster& caster, const RobotTargets& robots, int self,
                      const Vec2& origin, const Vec2& dir, double max_range_m);
 
 }  // namespace pe::sim

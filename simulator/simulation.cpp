@@ -38,14 +38,14 @@ void Simulation::FillFrame(int robot, pe::sensor_frame_t& f) {
   f.y = st.pose.y;
   f.theta = st.pose.theta;
   const std::array<double, 3> ranges =
-      SenseRanges(world_.grid(), targets, robot, st.pose, spec.shape, scenario_.sensors);
+      SenseRanges(world_.caster(), targets, robot, st.pose, spec.shape, scenario_.sensors);
   for (int i = 0; i < 3; ++i) {
     f.range_angle[i] = scenario_.sensors.range_angles_rad[i];
     f.range_distance[i] = ranges[i];
     f.range_max[i] = scenario_.sensors.range_max_m[i];
   }
 
-  scanner_.Scan(world_.grid(), targets, robot, st.pose, hits_);
+  scanner_.Scan(world_.caster(), targets, robot, st.pose, hits_);
   const std::size_t n = hits_.size();
   f.num_rays = static_cast<std::int16_t>(n);
   f.ray_angle.resize(n);

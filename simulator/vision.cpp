@@ -19,12 +19,12 @@ VisionScanner::VisionScanner(const SensorSpec& sensors) : range_m_(sensors.visio
   }
 }
 
-void VisionScanner::Scan(const OccupancyGrid& grid, const RobotTargets& robots, int self,
+void VisionScanner::Scan(const StaticRayCaster& caster, const RobotTargets& robots, int self,
                          const Pose2& pose, std::vector<RayHit>& out) const {
   out.resize(angles_rad_.size());
   for (std::size_t i = 0; i < angles_rad_.size(); ++i) {
     const double a = pose.theta + angles_rad_[i];
-    out[i] = CastSensorRay(grid, robots, self, pose.position(), Vec2(std::cos(a), std::sin(a)),
+    out[i] = CastSensorRay(caster, robots, self, pose.position(), Vec2(std::cos(a), std::sin(a)),
                            range_m_);
   }
 }

@@ -18,7 +18,7 @@ class VisionScanner {
   double range_m() const { return range_m_; }
 
   // Fills `out` (resized to the ray count; no allocation once sized).
-  void Scan(const OccupancyGrid& grid, const RobotTargets& robots, int self, const Pose2& pose,
+  void Scan(const StaticRayCaster& caster, const RobotTargets& robots, int self, const Pose2& pose,
             std::vector<RayHit>& out) const;
 
  private:

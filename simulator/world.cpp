@@ -7,7 +7,7 @@
 namespace pe::sim {
 
 World::World(const Scenario& scenario, const OccupancyGrid& grid)
-    : scenario_(scenario), grid_(grid) {
+    : scenario_(scenario), grid_(grid), caster_(grid) {
   for (const RobotSpec& spec : scenario.robots) {
     RobotState s;
     s.pose = spec.start;

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "common/grid.hpp"
+#include "common/ray_caster.hpp"
 #include "common/scenario.hpp"
 #include "simulator/kinematics.hpp"
 
@@ -34,10 +35,13 @@ class World {
   const std::vector<Role>& roles() const { return roles_; }
   const Scenario& scenario() const { return scenario_; }
   const OccupancyGrid& grid() const { return grid_; }
+  // Ray casting on the true map (sensors).
+  const StaticRayCaster& caster() const { return caster_; }
 
  private:
   const Scenario& scenario_;
   const OccupancyGrid& grid_;
+  StaticRayCaster caster_;
   std::vector<RobotState> robots_;
   std::vector<Triangle> footprints_;  // mirrors robots_[i].footprint for the collision checks
   std::vector<Role> roles_;

@@ -1,0 +1,102 @@
+#include "common/ray_caster.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "common/distance_transform.hpp"
+
+namespace pe {
+namespace {
+
+constexpr double kHalfDiagonal = 0.70710678118654752;  // [cells]
+// A leap from a point p of cell c, whose centre lies D cells from the nearest occupied centre,
+// is safe up to D - 2 * kHalfDiagonal (the nearest occupied square is at least D - kHalfDiagonal
+// from c's centre, and p lies within kHalfDiagonal of it). Leaping a cell less keeps every cell
+// that the ray touches around the landing point free, whichever way a corner is rounded.
+constexpr double kLeapSlack = 2.0 * kHalfDiagonal + 1.0;  // [cells]
+// Shorter leaps are not worth their cost: walk cell by cell instead.
+constexpr int kMinLeap = 2;  // [cells]
+
+}  // namespace
+
+StaticRayCaster::StaticRayCaster(const OccupancyGrid& grid) : grid_(&grid) {
+  const int pw = grid.width() + 2;
+  const int ph = grid.height() + 2;
+  padded_width_ = pw;
+  std::vector<std::uint8_t> site(static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph), 1);
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      site[static_cast<std::size_t>(y + 1) * pw + static_cast<std::size_t>(x + 1)] =
+          grid.At(x, y) == Cell::kOccupied;
+    }
+  }
+  const std::vector<float> dist = DistanceToSites(site, pw, ph);
+  room_.resize(dist.size());
+  for (std::size_t i = 0; i < dist.size(); ++i) {
+    if (site[i]) {
+      room_[i] = 0;
+      continue;
+    }
+    const double leap = std::clamp(std::floor(dist[i] - kLeapSlack), 0.0, 254.0);
+    room_[i] = static_cast<std::uint8_t>(1 + static_cast<int>(leap));
+  }
+}
+
+double StaticRayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_range_m) const {
+  const OccupancyGrid& grid = *grid_;
+  const double res = grid.resolution_m();
+  const double gx = (origin.x() - grid.origin().x()) / res;
+  const double gy = (origin.y() - grid.origin().y()) / res;
+  // CastRay looks at the origin's cell first, and off the map is occupied.
+  if (!(gx >= 0.0 && gy >= 0.0 && gx < grid.width() && gy < grid.height())) return 0.0;
+  const double max_t = max_range_m / res;
+  const int step_x = dir.x() > 0 ? 1 : -1;
+  const int step_y = dir.y() > 0 ? 1 : -1;
+  constexpr double kInf = 1e300;
+  const double inv_x = dir.x() != 0.0 ? 1.0 / std::abs(dir.x()) : kInf;
+  const double inv_y = dir.y() != 0.0 ? 1.0 / std::abs(dir.y()) : kInf;
+
+  double t = 0.0;  // [cells] along the ray
+  for (;;) {
+    // Every point visited here lies on the map (leaps keep a cell clear of the border), so
+    // truncation is floor.
+    const double px = gx + dir.x() * t;
+    const double py = gy + dir.y() * t;
+    int ix = static_cast<int>(px);
+    int iy = static_cast<int>(py);
+    const int room = Room(ix, iy);
+    if (room == 0) return t * res;  // the origin lies in an obstacle
+    if (room - 1 >= kMinLeap) {
+      t += room - 1;
+      if (t > max_t) return max_range_m;
+      continue;
+    }
+    // Near an obstacle: Amanatides & Woo from the point at t until a hit, the range, or a cell
+    // with room to leap again.
+    double t_max_x = dir.x() != 0.0 ? t + (step_x > 0 ? ix + 1 - px : px - ix) * inv_x : kInf;
+    double t_max_y = dir.y() != 0.0 ? t + (step_y > 0 ? iy + 1 - py : py - iy) * inv_y : kInf;
+    bool leap_again = false;
+    for (int walked = 0; t <= max_t; ++walked) {
+      const int r = Room(ix, iy);
+      if (r == 0) return t * res;
+      // Leap from here (not from the outer loop, which might round t back into the last cell).
+      if (walked > 0 && r - 1 >= kMinLeap) {
+        t += r - 1;
+        leap_again = true;
+        break;
+      }
+      if (t_max_x < t_max_y) {
+        t = t_max_x;
+        t_max_x += inv_x;
+        ix += step_x;
+      } else {
+        t = t_max_y;
+        t_max_y += inv_y;
+        iy += step_y;
+      }
+    }
+    if (!leap_again || t > max_t) return max_range_m;
+  }
+}
+
+}  // namespace pe
