@@ -47,18 +47,22 @@ Firmware::Firmware(const AgentConfig& config, std::optional<Policy> policy, Firm
   state_.belief = EmptyBelief(config_.world);
   const TimingConfig& t = config_.timing;
   // Other robots are assumed to share our footprint (the scenario's robots do).
+  // React: what the command of this frame needs (the reactive layer reads this frame's range
+  // sensors). Deliberate: map, behaviour and planner, whose results steer from the next frame on.
   scheduler_.Add(std::make_unique<SensingTask>(config_.footprint), 1.0 / t.sensing_hz);
-  scheduler_.Add(std::make_unique<MappingTask>(), 1.0 / t.mapping_hz);
+  scheduler_.Add(std::make_unique<MotorControlTask>(config_, 1.0 / t.motor_hz), 1.0 / t.motor_hz);
+  scheduler_.Add(std::make_unique<MappingTask>(), 1.0 / t.mapping_hz, Phase::kDeliberate);
   scheduler_.Add(std::make_unique<BehaviourTask>(
                      MakeBehaviour(config_, policy, std::move(parts.behaviour)), modes_),
-                 1.0 / t.behaviour_hz);
-  if (parts.planner && !policy) scheduler_.Add(std::move(parts.planner), 1.0 / t.planner_hz);
-  scheduler_.Add(std::make_unique<MotorControlTask>(config_, 1.0 / t.motor_hz), 1.0 / t.motor_hz);
+                 1.0 / t.behaviour_hz, Phase::kDeliberate);
+  if (parts.planner && !policy) {
+    scheduler_.Add(std::move(parts.planner), 1.0 / t.planner_hz, Phase::kDeliberate);
+  }
   scheduler_.Add(
       std::make_unique<TelemetryTask>(
           config_, TelemetrySources{&modes_, &gate_.counters(), &scheduler_, &telemetry_}),
-      1.0 / t.telemetry_hz);
-  scheduler_.Add(std::make_unique<BeliefSnapshotTask>(), 1.0 / t.belief_hz);
+      1.0 / t.telemetry_hz, Phase::kDeliberate);
+  scheduler_.Add(std::make_unique<BeliefSnapshotTask>(), 1.0 / t.belief_hz, Phase::kDeliberate);
 }
 
 Firmware::Answer Firmware::Handle(const SensorFrame& frame) {
@@ -77,11 +81,19 @@ Firmware::Answer Firmware::Handle(const SensorFrame& frame) {
   return a;
 }
 
+void Firmware::Deliberate() {
+  if (!deliberation_pending_) return;
+  deliberation_pending_ = false;
+  scheduler_.Tick(state_.frame.utime_us, state_, Phase::kDeliberate);
+}
+
 MotorCommand Firmware::Step(const SensorFrame& frame) {
+  Deliberate();  // the previous frame's, if the driver did not run it
   state_.frame = frame;
   state_.now_s = frame.now_s();
   state_.pose = frame.pose;
-  scheduler_.Tick(frame.utime_us, state_);
+  scheduler_.Tick(frame.utime_us, state_, Phase::kReact);
+  deliberation_pending_ = true;
   MotorCommand cmd;
   cmd.nonce = frame.nonce;
   cmd.utime_us = frame.utime_us;

@@ -46,11 +46,18 @@ class Firmware {
     std::optional<MotorCommand> command;  // what to publish, if anything
     std::string why;                      // reason of a rejection
   };
-  // The lockstep rule: a new tick runs the tasks; the tick last answered gets the cached command
-  // again without running anything; stale, foreign and malformed frames get nothing.
+  // The lockstep rule: a new tick runs the react tasks and returns their command; the tick last
+  // answered gets the cached command again without running anything; stale, foreign and
+  // malformed frames get nothing. The deliberate tasks of an accepted frame run in Deliberate(),
+  // which the driver calls once the command is out; if it was not called, the next accepted frame
+  // runs it first, so each accepted frame is deliberated exactly once and in order either way
+  // (the episode does not depend on when the driver calls it).
   Answer Handle(const SensorFrame& frame);
+  // Runs the deliberate tasks on the last accepted frame, if they have not run yet.
+  void Deliberate();
 
-  // Runs the scheduler once on `frame` (no acceptance checks) and returns its command.
+  // Handle's work on `frame` without the acceptance checks (the pending deliberation first, then
+  // the react tasks), returning the command.
   MotorCommand Step(const SensorFrame& frame);
 
   // Zero wheels, stamped with the last answered frame (the watchdog's stop command).
@@ -78,6 +85,7 @@ class Firmware {
   AgentState state_;
   Scheduler scheduler_;
   std::optional<MotorCommand> last_command_;
+  bool deliberation_pending_ = false;
 };
 
 }  // namespace pe::agent

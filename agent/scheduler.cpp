@@ -14,11 +14,12 @@ std::int64_t SteadyClockUs() {
 
 Scheduler::Scheduler(MonotonicClockUs clock) : clock_(std::move(clock)) {}
 
-void Scheduler::Add(std::unique_ptr<Task> task, double period_s) {
+void Scheduler::Add(std::unique_ptr<Task> task, double period_s, Phase phase) {
   assert(task && period_s > 0.0);
   TaskStatus s;
   s.name = task->Name();
   s.period_s = period_s;
+  s.phase = phase;
   status_.push_back(s);
   Entry e;
   e.task = std::move(task);
@@ -26,10 +27,11 @@ void Scheduler::Add(std::unique_ptr<Task> task, double period_s) {
   tasks_.push_back(std::move(e));
 }
 
-void Scheduler::Tick(std::int64_t utime_us, AgentState& state) {
+void Scheduler::Tick(std::int64_t utime_us, AgentState& state, Phase phase) {
   if (utime_us > last_utime_us_) frame_interval_us_ = utime_us - last_utime_us_;
   last_utime_us_ = utime_us;
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
+    if (status_[i].phase != phase) continue;
     Entry& e = tasks_[i];
     if (!e.started) {
       e.started = true;

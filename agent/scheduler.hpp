@@ -17,9 +17,16 @@ namespace pe::agent {
 using MonotonicClockUs = std::function<std::int64_t()>;
 std::int64_t SteadyClockUs();
 
+// When in the handling of a frame a task runs. React tasks run before the motor command goes out;
+// deliberate tasks (mapping, behaviour, planner, telemetry) run after it, while the simulator or
+// the robot executes the command, so that their cost is not in the command's latency. Their
+// results reach the motors with the next frame, as with a real robot's anytime planner.
+enum class Phase { kReact, kDeliberate };
+
 struct TaskStatus {
   std::string name;
   double period_s = 0.0;
+  Phase phase = Phase::kReact;
   std::int64_t runs = 0;
   double last_run_us = 0.0;
   double max_run_us = 0.0;
@@ -31,15 +38,22 @@ class Scheduler {
  public:
   explicit Scheduler(MonotonicClockUs clock = SteadyClockUs);
 
-  // period_s > 0. A task first runs on the first Tick().
-  void Add(std::unique_ptr<Task> task, double period_s);
+  // period_s > 0. A task first runs on the first Tick() of its phase.
+  void Add(std::unique_ptr<Task> task, double period_s, Phase phase = Phase::kReact);
 
   // Runs every due task at sensor time utime_us. A task is due when the sensor time has reached
   // its next due time, less a tolerance for frame jitter (a quarter of the task's period, but
   // under half the last frame interval so that a slower task never runs a frame early); due times
   // advance by whole periods (no drift), and skip ahead when the clock jumped past more than one
   // period.
-  void Tick(std::int64_t utime_us, AgentState& state);
+  // Runs the due tasks of one phase; a frame is handled by Tick(kReact) then Tick(kDeliberate)
+  // with the same utime_us.
+  void Tick(std::int64_t utime_us, AgentState& state, Phase phase);
+  // Both phases, in order.
+  void Tick(std::int64_t utime_us, AgentState& state) {
+    Tick(utime_us, state, Phase::kReact);
+    Tick(utime_us, state, Phase::kDeliberate);
+  }
 
   const std::vector<TaskStatus>& status() const { return status_; }
   std::size_t size() const { return tasks_.size(); }

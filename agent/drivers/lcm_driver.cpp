@@ -105,6 +105,9 @@ void LcmDriver::OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string&) {
               << VerdictName(answer.verdict) << "): " << why << "\n";
   }
   if (answer.verdict == FrameVerdict::kAccept) {
+    // The command is out: map, behaviour and planner now run while the simulator (or the robot)
+    // executes it, instead of delaying it.
+    fw_.Deliberate();
     if (fw_.TakeTelemetryDue()) PublishTelemetry();
     if (fw_.TakeBeliefDue()) PublishBelief();
   }

@@ -132,6 +132,44 @@ TEST(Firmware, SameFramesAndSeedGiveTheSameCommands) {
   EXPECT_EQ(a.state().behaviour.mode, "random_walk");
 }
 
+// The command of a frame is computed before map, behaviour and planner run on it, and the
+// episode does not depend on when the driver runs that deliberation (at once, or lazily when the
+// next frame arrives): lockstep stays bit-exact.
+TEST(Firmware, TheCommandGoesOutBeforeDeliberationAndItsTimingDoesNotMatter) {
+  Rig rig;
+  Firmware eager(rig.config);
+  Firmware lazy(rig.config);
+  const auto runs_of = [](const Firmware& fw, const std::string& task) {
+    for (const TaskStatus& s : fw.task_status()) {
+      if (s.name == task) return s.runs;
+    }
+    ADD_FAILURE() << "no task " << task;
+    return std::int64_t{-1};
+  };
+  ASSERT_TRUE(eager.Handle(rig.Frame(0)).command);
+  EXPECT_EQ(runs_of(eager, "motor_control"), 1);
+  EXPECT_EQ(runs_of(eager, "mapping"), 0);
+  EXPECT_EQ(runs_of(eager, "behaviour"), 0);
+  eager.Deliberate();
+  EXPECT_EQ(runs_of(eager, "mapping"), 1);
+  EXPECT_EQ(runs_of(eager, "behaviour"), 1);
+  eager.Deliberate();  // once per frame only
+  EXPECT_EQ(runs_of(eager, "behaviour"), 1);
+
+  lazy.Handle(rig.Frame(0));
+  for (int tick = 1; tick < 120; ++tick) {
+    rig.pose.y += 0.5 * kIn;
+    rig.pose.theta += 0.01;
+    const Firmware::Answer a = eager.Handle(rig.Frame(tick));
+    eager.Deliberate();
+    const Firmware::Answer b = lazy.Handle(rig.Frame(tick));
+    ASSERT_TRUE(a.command && b.command);
+    ASSERT_EQ(*a.command, *b.command) << "tick " << tick;
+  }
+  EXPECT_EQ(runs_of(lazy, "behaviour"), 119);  // the last frame's deliberation is still pending
+  EXPECT_EQ(runs_of(eager, "behaviour"), 120);
+}
+
 TEST(Firmware, TelemetryAndBeliefComeAtTheirRates) {
   Rig rig;
   Firmware fw(rig.config);
@@ -140,6 +178,7 @@ TEST(Firmware, TelemetryAndBeliefComeAtTheirRates) {
   for (int tick = 0; tick < 100; ++tick) {  // 5 s of sensor time
     rig.pose.y += kIn;                      // making progress: not stuck
     fw.Handle(rig.Frame(tick));
+    fw.Deliberate();  // as the LCM driver does once the command is out
     telemetry += fw.TakeTelemetryDue();
     belief += fw.TakeBeliefDue();
   }
@@ -159,13 +198,17 @@ TEST(Firmware, AStuckEvaderWalksAtRandomForAWhile) {
   Rig rig;  // the pose never changes: no progress while trying to move
   Firmware fw(rig.config);
   int tick = 0;
-  for (; tick < 59; ++tick) fw.Handle(rig.Frame(tick));
+  const auto handle = [&](int k) {
+    fw.Handle(rig.Frame(k));
+    fw.Deliberate();
+  };
+  for (; tick < 59; ++tick) handle(tick);
   EXPECT_EQ(fw.state().behaviour.mode, "go_to_goal");
-  for (; tick < 62; ++tick) fw.Handle(rig.Frame(tick));
+  for (; tick < 62; ++tick) handle(tick);
   EXPECT_EQ(fw.state().behaviour.mode, "random_walk");  // stuck after the 3 s window
   for (; tick < 122; ++tick) {
     rig.pose.y += kIn;
-    fw.Handle(rig.Frame(tick));
+    handle(tick);
   }
   EXPECT_EQ(fw.state().behaviour.mode, "go_to_goal");  // back after random_walk_s = 3 s
 }
@@ -175,7 +218,12 @@ TEST(Policies, ParkedLineAndCircle) {
   Firmware parked(rig.config, Policy::kParked);
   Firmware line(rig.config, Policy::kLine);
   Firmware circle(rig.config, Policy::kCircle);
-  const SensorFrame f = rig.Frame(0);
+  // A policy is a behaviour: it decides on a frame after that frame's command is out, so its
+  // wheels show from the second frame on.
+  for (Firmware* fw : {&parked, &line, &circle}) {
+    EXPECT_EQ(fw->Step(rig.Frame(0)).wheels, WheelSpeeds{});
+  }
+  const SensorFrame f = rig.Frame(1);
   EXPECT_EQ(parked.Step(f).wheels, WheelSpeeds{});
   EXPECT_EQ(line.Step(f).wheels, (WheelSpeeds{1.0, 1.0}));
   const WheelSpeeds w = circle.Step(f).wheels;
@@ -191,7 +239,8 @@ TEST(Policies, LineStillAvoidsWalls) {
   rig.pose = {100 * kIn, 300 * kIn, 0.0};
   fake::FillBox(rig.world.grid, {120 * kIn, 0}, {130 * kIn, 599 * kIn});
   Firmware line(rig.config, Policy::kLine);
-  const WheelSpeeds w = line.Step(rig.Frame(0)).wheels;
+  line.Step(rig.Frame(0));  // the policy decides "ahead" on this frame
+  const WheelSpeeds w = line.Step(rig.Frame(1)).wheels;
   EXPECT_LE(w.left + w.right, 1e-12);  // stopped, turning away
   EXPECT_NE(w.left, w.right);
 }

@@ -30,7 +30,11 @@ struct Rig {
     world.other_id.assign(1, role == Role::kEvader ? 'P' : 'E');
   }
   void Start() { fw = std::make_unique<Firmware>(config, std::nullopt, MakeFirmwareParts(config)); }
-  void Step() { fw->Handle(fake::MakeFrame(config, world, pose, tick++)); }
+  // One frame as the LCM driver handles it: the command, then the deliberation.
+  void Step() {
+    fw->Handle(fake::MakeFrame(config, world, pose, tick++));
+    fw->Deliberate();
+  }
   const AgentState& state() const { return fw->state(); }
 
   AgentConfig config;

@@ -3,16 +3,19 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
+#include <stdexcept>
 
 namespace pe::test {
 
 std::string TempDir() {
-  static std::atomic<int> counter{0};
-  const auto base = std::filesystem::temp_directory_path() /
-                    ("pe_test_" + std::to_string(getpid()) + "_" + std::to_string(counter++));
-  std::filesystem::create_directories(base);
-  return base.string();
+  // mkdtemp, not pid + counter: a reused pid would find an old run's folder, files and all.
+  std::string path = (std::filesystem::temp_directory_path() / "pe_test_XXXXXX").string();
+  if (mkdtemp(path.data()) == nullptr) {
+    throw std::runtime_error("TempDir: mkdtemp failed for " + path);
+  }
+  return path;
 }
 
 Process::Process(std::vector<std::string> argv) {
