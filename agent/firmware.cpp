@@ -51,7 +51,8 @@ Firmware::Firmware(const AgentConfig& config, std::optional<Policy> policy, Firm
   // sensors). Deliberate: map, behaviour and planner, whose results steer from the next frame on.
   scheduler_.Add(std::make_unique<SensingTask>(config_.footprint), 1.0 / t.sensing_hz);
   scheduler_.Add(std::make_unique<MotorControlTask>(config_, 1.0 / t.motor_hz), 1.0 / t.motor_hz);
-  scheduler_.Add(std::make_unique<MappingTask>(), 1.0 / t.mapping_hz, Phase::kDeliberate);
+  scheduler_.Add(std::make_unique<MappingTask>(config_.footprint), 1.0 / t.mapping_hz,
+                 Phase::kDeliberate);
   scheduler_.Add(std::make_unique<BehaviourTask>(
                      MakeBehaviour(config_, policy, std::move(parts.behaviour)), modes_),
                  1.0 / t.behaviour_hz, Phase::kDeliberate);

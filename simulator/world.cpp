@@ -32,15 +32,38 @@ bool World::Substep(double dt_s) {
       r.blocked = false;
       continue;
     }
-    const Pose2 next = IntegrateDiffDrive(r.pose, r.wheels, spec.shape.base_m, dt_s);
-    const Triangle tri = TriangleVertices(next, spec.shape);
-    const MoveVerdict v = JudgeMove(grid_, tri, static_cast<int>(i), footprints_, roles_);
-    if (v == MoveVerdict::kHitsObstacle || v == MoveVerdict::kHitsRobot) {
+    // The commanded arc first. Where it would touch something, the wheels slip: the robot makes
+    // the translation or the rotation part of the move alone, if either is free, the way a real
+    // robot pressed against a wall still slides along it or pivots off it. Refusing the whole
+    // move froze robots whose flank touched a wall: every command, backing off included, was
+    // refused. Nothing ever overlaps an obstacle either way.
+    const double v_mps = 0.5 * (r.wheels.left_mps + r.wheels.right_mps);
+    const double half_turn_mps = 0.5 * (r.wheels.right_mps - r.wheels.left_mps);
+    const WheelSpeeds tries[] = {r.wheels, {v_mps, v_mps}, {-half_turn_mps, half_turn_mps}};
+    bool moved = false;
+    bool slipped = false;
+    Pose2 next;
+    Triangle tri{};
+    MoveVerdict v = MoveVerdict::kHitsObstacle;
+    double travelled_m = 0.0;
+    for (const WheelSpeeds& w : tries) {
+      if (&w != &tries[0]) slipped = true;
+      if (w.left_mps == 0.0 && w.right_mps == 0.0) continue;
+      next = IntegrateDiffDrive(r.pose, w, spec.shape.base_m, dt_s);
+      tri = TriangleVertices(next, spec.shape);
+      v = JudgeMove(grid_, tri, static_cast<int>(i), footprints_, roles_);
+      if (v != MoveVerdict::kHitsObstacle && v != MoveVerdict::kHitsRobot) {
+        moved = true;
+        travelled_m = std::abs(0.5 * (w.left_mps + w.right_mps)) * dt_s;
+        break;
+      }
+    }
+    if (!moved) {
       r.blocked = true;
       continue;
     }
-    r.blocked = false;
-    r.distance_travelled_m += std::abs(0.5 * (r.wheels.left_mps + r.wheels.right_mps)) * dt_s;
+    r.blocked = slipped;  // the command could not be carried out as given
+    r.distance_travelled_m += travelled_m;
     r.pose = next;
     r.footprint = tri;
     footprints_[i] = tri;

@@ -44,4 +44,31 @@ void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid,
   }
 }
 
+void IntegrateRanges(const SensorFrame& frame, const TriangleShape& shape,
+                     const std::optional<Vec2>& other, OccupancyGrid& grid,
+                     std::vector<CellIndex>* newly_occupied) {
+  const Vec2 apex = ApexPosition(frame.pose, shape);
+  // A robot's hit point lies on its triangle: within its circumradius of its centre, and the
+  // sighting (the mean of the vision hits) may be off by a few inches more.
+  const double robot_reach_m = shape.circumradius_m() + 4.0 * kMetresPerInch;
+  const double tol = 1e-3 * grid.resolution_m();
+  for (const RangeReading& r : frame.ranges) {
+    if (!(r.distance_m < r.max_m)) continue;  // nothing seen
+    const double a = frame.pose.theta + r.angle_rad;
+    const Vec2 hit = apex + (r.distance_m + tol) * Vec2(std::cos(a), std::sin(a));
+    if (other && (hit - *other).norm() <= robot_reach_m) continue;
+    const CellIndex c = grid.WorldToCell(hit);
+    if (!grid.InBounds(c) || grid.At(c) == Cell::kOccupied) continue;
+    grid.Set(c, Cell::kOccupied);
+    if (newly_occupied) newly_occupied->push_back(c);
+  }
+}
+
+void MappingTask::Run(AgentState& state) {
+  IntegrateRays(state.frame, state.belief, &state.occupied_log);
+  std::optional<Vec2> other;
+  if (state.sees_other && !state.sightings.empty()) other = state.sightings.back().position;
+  IntegrateRanges(state.frame, shape_, other, state.belief, &state.occupied_log);
+}
+
 }  // namespace pe::agent

@@ -3,11 +3,17 @@
 // through become free unless already known occupied (obstacles do not move; this keeps a cell
 // clipped by a ray's corner from being erased); the cell a ray stops in becomes occupied, but
 // only for obstacle hits: robots are not obstacles. Unknown counts as free for planning.
+// The three range sensors at the apex mark the cell they hit too: they are what Algorithm 2
+// reacts to, and a thin wall that the vision rays slipped past must also stop the planner, or it
+// keeps sending the robot into what the reactive layer will not let it enter. A range hit next to
+// the robot seen in this frame is left out (range sensors do not tell robots from walls).
 
 #include "agent/hal/sensor_frame.hpp"
 #include "agent/state.hpp"
 #include "agent/task.hpp"
 #include "common/grid.hpp"
+
+#include <optional>
 
 namespace pe::agent {
 
@@ -15,12 +21,19 @@ namespace pe::agent {
 void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid,
                    std::vector<CellIndex>* newly_occupied = nullptr);
 
+// Marks the range sensors' hits; `other` is where the robot seen in this frame is, if any.
+void IntegrateRanges(const SensorFrame& frame, const TriangleShape& shape,
+                     const std::optional<Vec2>& other, OccupancyGrid& grid,
+                     std::vector<CellIndex>* newly_occupied = nullptr);
+
 class MappingTask : public Task {
  public:
+  explicit MappingTask(const TriangleShape& shape) : shape_(shape) {}
   std::string Name() const override { return "mapping"; }
-  void Run(AgentState& state) override {
-    IntegrateRays(state.frame, state.belief, &state.occupied_log);
-  }
+  void Run(AgentState& state) override;
+
+ private:
+  TriangleShape shape_;
 };
 
 }  // namespace pe::agent

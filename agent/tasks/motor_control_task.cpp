@@ -14,9 +14,18 @@ namespace {
 // The random walk holds a heading for 1-3 s of sensor time, then draws a new one.
 constexpr double kWalkMinHoldS = 1.0;
 constexpr double kWalkMaxHoldS = 3.0;
-// ... after backing off for this long at this share of full speed (about 11 in).
-constexpr double kWalkBackUpS = 0.75;
+// ... after backing off along the robot's own trail for this far (or this long at most), at this
+// share of full speed. The trail is where the robot came from, so it is free: a robot wedged in a
+// dead end too narrow to turn in gets out the way it came in.
+constexpr double kWalkBackUpM = 24.0 * kMetresPerInch;
+constexpr double kWalkBackUpMaxS = 2.5;
 constexpr double kWalkBackUpSpeed = 0.5;
+constexpr double kWalkBackUpReachedM = 1.0 * kMetresPerInch;
+// Without a trail (just started), back off straight for this long.
+constexpr double kWalkBackUpBlindS = 0.75;
+// The trail keeps a point every 2 in, enough for the back-up distance and some.
+constexpr double kTrailSpacingM = 2.0 * kMetresPerInch;
+constexpr std::size_t kTrailPoints = 40;
 // Seed offset so that the motor task's stream differs from other seeded parts.
 constexpr std::uint64_t kSeedSalt = 0x6d6f746f72ULL;
 
@@ -30,16 +39,48 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
       rng_(config.seed ^ kSeedSalt) {}
 
+void MotorControlTask::RecordTrail(const Vec2& position) {
+  if (!trail_.empty() && (position - trail_.back()).norm() < kTrailSpacingM) return;
+  trail_.push_back(position);
+  if (trail_.size() > kTrailPoints) trail_.pop_front();
+}
+
+std::optional<Vec2> MotorControlTask::TrailPointBack(const Vec2& position,
+                                                     double distance_m) const {
+  double walked = 0.0;
+  Vec2 from = position;
+  for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
+    walked += (*it - from).norm();
+    from = *it;
+    if (walked >= distance_m) return *it;
+  }
+  return std::nullopt;
+}
+
 Twist MotorControlTask::RandomWalk(const AgentState& state) {
+  const double v_back = kWalkBackUpSpeed * geometry_.max_wheel_speed_mps;
   if (walk_change_s_ < 0.0) {
     // A fresh walk starts by backing off: a robot wedged apex-first against a wall end can
     // neither turn in place nor go forward without touching it.
-    walk_change_s_ = state.now_s + kWalkBackUpS;
+    back_up_to_ = TrailPointBack(state.pose.position(), kWalkBackUpM);
+    walk_change_s_ = state.now_s + (back_up_to_ ? kWalkBackUpMaxS : kWalkBackUpBlindS);
     walk_heading_rad_ = state.pose.theta;
     backing_up_ = true;
   }
   if (backing_up_ && state.now_s < walk_change_s_) {
-    return {-kWalkBackUpSpeed * geometry_.max_wheel_speed_mps, 0.0};
+    if (!back_up_to_) return {-v_back, 0.0};
+    // Reverse pure pursuit: the arc through the robot, tangent to its heading, that ends at the
+    // trail point; driven backwards its curvature is 2 y / d^2 in the robot's frame.
+    const Vec2 to = *back_up_to_ - state.pose.position();
+    const double d2 = to.squaredNorm();
+    if (d2 > kWalkBackUpReachedM * kWalkBackUpReachedM) {
+      const double c = std::cos(state.pose.theta), s = std::sin(state.pose.theta);
+      const double x = c * to.x() + s * to.y();
+      const double y = -s * to.x() + c * to.y();
+      const double w_max = 2.0 * geometry_.max_wheel_speed_mps / geometry_.wheel_base_m;
+      const double omega = x < 0.0 ? std::clamp(-v_back * 2.0 * y / d2, -w_max, w_max) : 0.0;
+      return {-v_back, omega};
+    }
   }
   backing_up_ = false;
   if (state.now_s >= walk_change_s_) {
@@ -52,6 +93,7 @@ Twist MotorControlTask::RandomWalk(const AgentState& state) {
 }
 
 void MotorControlTask::Run(AgentState& state) {
+  RecordTrail(state.pose.position());
   const BehaviourDecision& b = state.behaviour;
   WheelSpeeds desired;
   std::optional<WheelSpeeds> intent;  // path following before the slew limit
@@ -108,8 +150,11 @@ void MotorControlTask::Run(AgentState& state) {
   // Trying to move: any wheel commanded, turning in place included (pure pursuit spinning towards
   // the goal while Algorithm 2 turns it back away is a livelock the random walk must break).
   // The intent counts, not the slew-limited command: a limited spin must still look like trying.
+  // A random walk is not trying: it clears the window, so that following the path afterwards gets
+  // a whole window of its own (a window spanning the walk found "no progress" at once whenever
+  // the walk had stayed in a pocket, and started walk after walk there).
   const WheelSpeeds& want = intent ? *intent : desired;
-  const bool trying = std::abs(want.left) + std::abs(want.right) > 0.05;
+  const bool trying = !b.random_walk && std::abs(want.left) + std::abs(want.right) > 0.05;
   state.stuck = stuck_.Update(state.now_s, state.pose.position(), trying);
 }
 

@@ -7,6 +7,8 @@
 // (control.turn_accel_rps2), so that a switch to a new best path does not jerk the robot;
 // Algorithm 2, the random walk and policies are not (they must react at once).
 
+#include <deque>
+#include <optional>
 #include <random>
 
 #include "agent/config.hpp"
@@ -25,6 +27,9 @@ class MotorControlTask : public Task {
 
  private:
   Twist RandomWalk(const AgentState& state);
+  // Where the robot was `distance_m` back along its trail, if the trail is that long.
+  std::optional<Vec2> TrailPointBack(const Vec2& position, double distance_m) const;
+  void RecordTrail(const Vec2& position);
 
   DriveGeometry geometry_;
   double period_s_;
@@ -35,6 +40,8 @@ class MotorControlTask : public Task {
   double walk_heading_rad_ = 0.0;
   double walk_change_s_ = -1.0;  // when to draw the next random heading (< 0: walk not started)
   bool backing_up_ = false;
+  std::optional<Vec2> back_up_to_;  // the trail point the walk backs off to
+  std::deque<Vec2> trail_;          // recent positions, newest last, a few cm apart
   bool have_last_turn_ = false;
   bool last_was_path_ = false;  // the last command came from path/goal following, unmodified
 };
