@@ -22,7 +22,8 @@ struct CellIndex {
 class OccupancyGrid {
  public:
   OccupancyGrid() = default;
-  OccupancyGrid(int width, int height, double resolution_m, Vec2 origin, Cell fill = Cell::kUnknown);
+  OccupancyGrid(int width, int height, double resolution_m, Vec2 origin,
+                Cell fill = Cell::kUnknown);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -41,7 +42,9 @@ class OccupancyGrid {
   void Set(const CellIndex& c, Cell v) { Set(c.x, c.y, v); }
 
   // Out-of-bounds cells count as occupied: the picture's border is a wall.
-  bool IsOccupied(int ix, int iy) const { return !InBounds(ix, iy) || At(ix, iy) == Cell::kOccupied; }
+  bool IsOccupied(int ix, int iy) const {
+    return !InBounds(ix, iy) || At(ix, iy) == Cell::kOccupied;
+  }
 
   CellIndex WorldToCell(const Vec2& p) const {
     return {static_cast<int>(std::floor((p.x() - origin_.x()) / resolution_m_)),
@@ -66,30 +69,24 @@ class OccupancyGrid {
   std::vector<Cell> cells_;
 };
 
-// Visits, in order, every cell that the ray from `origin` along the unit vector `dir` passes
-// through (Amanatides & Woo), until `max_range_m` or until visit(ix, iy, t_enter_m) returns true.
-// Steps are 4-connected, so a one-pixel diagonal line of cells cannot be crossed without visiting
-// one of its cells. Returns the distance at which the visit stopped, or max_range_m.
-template <typename Visitor>
-double TraverseRay(const OccupancyGrid& grid, const Vec2& origin, const Vec2& dir,
-                   double max_range_m, Visitor&& visit) {
-  const double res = grid.resolution_m();
-  const double gx = (origin.x() - grid.origin().x()) / res;
-  const double gy = (origin.y() - grid.origin().y()) / res;
-  int ix = static_cast<int>(std::floor(gx));
-  int iy = static_cast<int>(std::floor(gy));
-  const int step_x = dir.x() > 0 ? 1 : -1;
-  const int step_y = dir.y() > 0 ? 1 : -1;
-  constexpr double kInf = 1e300;
-  const double inv_x = dir.x() != 0.0 ? 1.0 / std::abs(dir.x()) : kInf;
-  const double inv_y = dir.y() != 0.0 ? 1.0 / std::abs(dir.y()) : kInf;
-  // Distances (in cells) along the ray to the next vertical and horizontal cell boundary.
-  double t_max_x = dir.x() != 0.0 ? ((step_x > 0 ? (ix + 1 - gx) : (gx - ix)) * inv_x) : kInf;
-  double t_max_y = dir.y() != 0.0 ? ((step_y > 0 ? (iy + 1 - gy) : (gy - iy)) * inv_y) : kInf;
-  const double max_t = max_range_m / res;
-  double t = 0.0;
-  while (t <= max_t) {
-    if (visit(ix, iy, t * res)) return t * res;
+// Amanatides & Woo's walk over unit cells: the cells a ray passes through, in order, 4-connected
+// (at an exact corner it steps in y first), so that a one-pixel diagonal line of cells cannot be
+// crossed without visiting one of its cells. Coordinates are in cells.
+struct CellWalk {
+  // Starts in the cell holding (gx, gy), at ray parameter t0, along the unit vector (dx, dy).
+  CellWalk(double gx, double gy, double dx, double dy, double t0 = 0.0)
+      : ix(static_cast<int>(std::floor(gx))),
+        iy(static_cast<int>(std::floor(gy))),
+        step_x(dx > 0 ? 1 : -1),
+        step_y(dy > 0 ? 1 : -1),
+        t(t0),
+        inv_x(dx != 0.0 ? 1.0 / std::abs(dx) : kNever),
+        inv_y(dy != 0.0 ? 1.0 / std::abs(dy) : kNever),
+        t_max_x(dx != 0.0 ? t0 + (step_x > 0 ? ix + 1 - gx : gx - ix) * inv_x : kNever),
+        t_max_y(dy != 0.0 ? t0 + (step_y > 0 ? iy + 1 - gy : gy - iy) * inv_y : kNever) {}
+
+  // Into the next cell; t becomes the parameter where the ray enters it.
+  void Step() {
     if (t_max_x < t_max_y) {
       t = t_max_x;
       t_max_x += inv_x;
@@ -99,6 +96,29 @@ double TraverseRay(const OccupancyGrid& grid, const Vec2& origin, const Vec2& di
       t_max_y += inv_y;
       iy += step_y;
     }
+  }
+
+  static constexpr double kNever = 1e300;
+  int ix, iy;
+  int step_x, step_y;
+  double t;                 // where the ray entered cell (ix, iy)
+  double inv_x, inv_y;      // ray length per cell in x and in y
+  double t_max_x, t_max_y;  // where the ray meets the next vertical / horizontal cell boundary
+};
+
+// Visits, in order, every cell that the ray from `origin` along the unit vector `dir` passes
+// through (CellWalk), until `max_range_m` or until visit(ix, iy, t_enter_m) returns true.
+// Returns the distance at which the visit stopped, or max_range_m.
+template <typename Visitor>
+double TraverseRay(const OccupancyGrid& grid, const Vec2& origin, const Vec2& dir,
+                   double max_range_m, Visitor&& visit) {
+  const double res = grid.resolution_m();
+  CellWalk w((origin.x() - grid.origin().x()) / res, (origin.y() - grid.origin().y()) / res,
+             dir.x(), dir.y());
+  const double max_t = max_range_m / res;
+  while (w.t <= max_t) {
+    if (visit(w.ix, w.iy, w.t * res)) return w.t * res;
+    w.Step();
   }
   return max_range_m;
 }

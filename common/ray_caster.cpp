@@ -50,11 +50,6 @@ double StaticRayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_ran
   // CastRay looks at the origin's cell first, and off the map is occupied.
   if (!(gx >= 0.0 && gy >= 0.0 && gx < grid.width() && gy < grid.height())) return 0.0;
   const double max_t = max_range_m / res;
-  const int step_x = dir.x() > 0 ? 1 : -1;
-  const int step_y = dir.y() > 0 ? 1 : -1;
-  constexpr double kInf = 1e300;
-  const double inv_x = dir.x() != 0.0 ? 1.0 / std::abs(dir.x()) : kInf;
-  const double inv_y = dir.y() != 0.0 ? 1.0 / std::abs(dir.y()) : kInf;
 
   double t = 0.0;  // [cells] along the ray
   for (;;) {
@@ -62,39 +57,28 @@ double StaticRayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_ran
     // truncation is floor.
     const double px = gx + dir.x() * t;
     const double py = gy + dir.y() * t;
-    int ix = static_cast<int>(px);
-    int iy = static_cast<int>(py);
-    const int room = Room(ix, iy);
+    const int room = Room(static_cast<int>(px), static_cast<int>(py));
     if (room == 0) return t * res;  // the origin lies in an obstacle
     if (room - 1 >= kMinLeap) {
       t += room - 1;
       if (t > max_t) return max_range_m;
       continue;
     }
-    // Near an obstacle: Amanatides & Woo from the point at t until a hit, the range, or a cell
+    // Near an obstacle: cell by cell from the point at t until a hit, the range, or a cell
     // with room to leap again.
-    double t_max_x = dir.x() != 0.0 ? t + (step_x > 0 ? ix + 1 - px : px - ix) * inv_x : kInf;
-    double t_max_y = dir.y() != 0.0 ? t + (step_y > 0 ? iy + 1 - py : py - iy) * inv_y : kInf;
+    CellWalk w(px, py, dir.x(), dir.y(), t);
     bool leap_again = false;
-    for (int walked = 0; t <= max_t; ++walked) {
-      const int r = Room(ix, iy);
-      if (r == 0) return t * res;
+    for (int walked = 0; w.t <= max_t; ++walked) {
+      const int r = Room(w.ix, w.iy);
+      if (r == 0) return w.t * res;
       // Leap from here (not from the outer loop, which might round t back into the last cell).
       if (walked > 0 && r - 1 >= kMinLeap) {
-        t += r - 1;
         leap_again = true;
         break;
       }
-      if (t_max_x < t_max_y) {
-        t = t_max_x;
-        t_max_x += inv_x;
-        ix += step_x;
-      } else {
-        t = t_max_y;
-        t_max_y += inv_y;
-        iy += step_y;
-      }
+      w.Step();
     }
+    t = w.t + (leap_again ? Room(w.ix, w.iy) - 1 : 0);
     if (!leap_again || t > max_t) return max_range_m;
   }
 }

@@ -26,7 +26,7 @@ FootprintRadii FootprintRadii::For(const TriangleShape& shape, double margin_m) 
 
 namespace {
 
-// Amanatides & Woo over the clearance map's cells (4-connected), like TraverseRay in grid.hpp.
+// CellWalk over the clearance map's cells, from a to b.
 template <typename Visit>
 void Traverse(const ClearanceMap& map, const Vec2& a, const Vec2& b, Visit&& visit) {
   const double res = map.resolution_m();
@@ -34,32 +34,14 @@ void Traverse(const ClearanceMap& map, const Vec2& a, const Vec2& b, Visit&& vis
   const double gy = (a.y() - map.origin().y()) / res;
   const Vec2 d = b - a;
   const double len = d.norm() / res;
-  int ix = static_cast<int>(std::floor(gx));
-  int iy = static_cast<int>(std::floor(gy));
   if (len <= 0.0) {
-    visit(ix, iy);
+    visit(static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)));
     return;
   }
-  const double dx = d.x() / (len * res), dy = d.y() / (len * res);
-  const int step_x = dx > 0 ? 1 : -1;
-  const int step_y = dy > 0 ? 1 : -1;
-  constexpr double kInf = 1e300;
-  const double inv_x = dx != 0.0 ? 1.0 / std::abs(dx) : kInf;
-  const double inv_y = dy != 0.0 ? 1.0 / std::abs(dy) : kInf;
-  double t_max_x = dx != 0.0 ? ((step_x > 0 ? (ix + 1 - gx) : (gx - ix)) * inv_x) : kInf;
-  double t_max_y = dy != 0.0 ? ((step_y > 0 ? (iy + 1 - gy) : (gy - iy)) * inv_y) : kInf;
-  double t = 0.0;
-  while (t <= len) {
-    if (visit(ix, iy)) return;
-    if (t_max_x < t_max_y) {
-      t = t_max_x;
-      t_max_x += inv_x;
-      ix += step_x;
-    } else {
-      t = t_max_y;
-      t_max_y += inv_y;
-      iy += step_y;
-    }
+  CellWalk w(gx, gy, d.x() / (len * res), d.y() / (len * res));
+  while (w.t <= len) {
+    if (visit(w.ix, w.iy)) return;
+    w.Step();
   }
 }
 
