@@ -5,6 +5,12 @@
 #include <cmath>
 
 namespace pe::planner {
+namespace {
+
+// A box coordinate beyond any map, for "everywhere" and "nothing" boxes.
+constexpr int kEverywhere = 1 << 29;
+
+}  // namespace
 
 ClearanceMap::ClearanceMap(double need_m, double band_m) : need_m_(need_m), band_m_(band_m) {
   assert(need_m > 0.0 && band_m >= 0.0 && band_m <= need_m);
@@ -65,7 +71,8 @@ void ClearanceMap::Rebuild(const OccupancyGrid& grid) {
       }
     }
   }
-  ++version_;
+  // Everything may have changed, the map's size included.
+  LogChange({-kEverywhere, -kEverywhere}, {kEverywhere, kEverywhere});
 }
 
 void ClearanceMap::Stamp(int ox, int oy, const CellIndex& lo, const CellIndex& hi) {
@@ -89,11 +96,14 @@ void ClearanceMap::Stamp(int ox, int oy, const CellIndex& lo, const CellIndex& h
 
 void ClearanceMap::MarkOccupied(std::span<const CellIndex> cells) {
   assert(built());
+  CellIndex lo{kEverywhere, kEverywhere}, hi{-kEverywhere, -kEverywhere};  // empty
   for (const CellIndex& cell : cells) {
     if (!InBounds(cell.x, cell.y)) continue;
     Stamp(cell.x, cell.y, {0, 0}, {width_ - 1, height_ - 1});
+    lo = {std::min(lo.x, cell.x - radius_cells_), std::min(lo.y, cell.y - radius_cells_)};
+    hi = {std::max(hi.x, cell.x + radius_cells_), std::max(hi.y, cell.y + radius_cells_)};
   }
-  ++version_;
+  LogChange(lo, hi);
 }
 
 void ClearanceMap::MarkFreed(const OccupancyGrid& grid, std::span<const CellIndex> cells) {
@@ -115,7 +125,24 @@ void ClearanceMap::MarkFreed(const OccupancyGrid& grid, std::span<const CellInde
       if (grid.At(ix, iy) == Cell::kOccupied) Stamp(ix, iy, rlo, rhi);
     }
   }
+  LogChange(rlo, rhi);
+}
+
+void ClearanceMap::LogChange(const CellIndex& lo, const CellIndex& hi) {
   ++version_;
+  changes_[version_ % kChangeLog] = {version_, lo, hi};
+}
+
+bool ClearanceMap::UnchangedSince(std::uint64_t version, const CellIndex& lo,
+                                  const CellIndex& hi) const {
+  if (version == version_) return true;
+  if (version == 0 || version > version_ || version_ - version >= kChangeLog) return false;
+  for (std::uint64_t v = version + 1; v <= version_; ++v) {
+    const Change& c = changes_[v % kChangeLog];
+    assert(c.version == v);
+    if (c.lo.x <= hi.x && lo.x <= c.hi.x && c.lo.y <= hi.y && lo.y <= c.hi.y) return false;
+  }
+  return true;
 }
 
 CellIndex ClearanceMap::WorldToCell(const Vec2& p) const {

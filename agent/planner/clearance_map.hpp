@@ -5,6 +5,7 @@
 // mapping task's few new cells per tick cost a few hundred cell updates each, never a full
 // distance transform.
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -31,6 +32,11 @@ class ClearanceMap {
   bool Matches(const OccupancyGrid& grid) const;
   // Bumped by every change: caches keyed on it go stale.
   std::uint64_t version() const { return version_; }
+  // True when no change after `version` touched a cell of the box [lo, hi] (clearance, band flag
+  // or occupancy), so that a cache entry computed from those cells at `version` still holds.
+  // Only the last kChangeLog changes are remembered; older entries are stale.
+  bool UnchangedSince(std::uint64_t version, const CellIndex& lo, const CellIndex& hi) const;
+  static constexpr std::size_t kChangeLog = 64;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -63,6 +69,13 @@ class ClearanceMap {
   // Lowers distances around occupied cell (ox, oy), limited to the box [lo, hi].
   void Stamp(int ox, int oy, const CellIndex& lo, const CellIndex& hi);
   void ResetBorderDistances(const CellIndex& lo, const CellIndex& hi);
+  // Bumps the version and records the box the change touched (lo > hi: nothing).
+  void LogChange(const CellIndex& lo, const CellIndex& hi);
+
+  struct Change {
+    std::uint64_t version = 0;
+    CellIndex lo, hi;
+  };
 
   double need_m_;
   double band_m_;
@@ -77,6 +90,7 @@ class ClearanceMap {
   std::vector<float> clear_;
   std::vector<std::uint8_t> band_;
   std::uint64_t version_ = 0;
+  std::array<Change, kChangeLog> changes_{};  // changes_[v % kChangeLog] is version v's
 };
 
 }  // namespace pe::planner

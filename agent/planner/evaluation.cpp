@@ -90,9 +90,18 @@ FootprintChecker::Hits Evaluator::SegmentCollisions(const Vec2& a, const Vec2& b
   const std::uint64_t h = Mix(Mix(Mix(Mix(1, a.x()), a.y()), b.x()), b.y());
   SegmentEntry& e = segments_[h >> (64 - kCacheBits)];
   const std::uint64_t v = map_->version();
-  if (e.version == v && e.ax == a.x() && e.ay == a.y() && e.bx == b.x() && e.by == b.y()) {
-    ++counters_.segment_hits;
-    return e.hits;
+  if (e.version != 0 && e.ax == a.x() && e.ay == a.y() && e.bx == b.x() && e.by == b.y()) {
+    // The traversal reads only cells between the endpoints' cells: an entry whose box no map
+    // change has touched since still holds (the mapping task adds cells near the robot every
+    // tick, and most of the population's segments lie elsewhere).
+    const CellIndex ca = map_->WorldToCell(a), cb = map_->WorldToCell(b);
+    if (e.version == v ||
+        map_->UnchangedSince(e.version, {std::min(ca.x, cb.x), std::min(ca.y, cb.y)},
+                             {std::max(ca.x, cb.x), std::max(ca.y, cb.y)})) {
+      e.version = v;
+      ++counters_.segment_hits;
+      return e.hits;
+    }
   }
   ++counters_.segment_checks;
   e = {a.x(), a.y(), b.x(), b.y(), v, checker_->SegmentCollisions(a, b)};
@@ -107,9 +116,15 @@ bool Evaluator::TurnFree(const Vec2& p, double h_in, double h_out) {
   const std::uint64_t h = Mix(Mix(Mix(Mix(2, p.x()), p.y()), h_in), h_out);
   TurnEntry& e = turns_[h >> (64 - kCacheBits)];
   const std::uint64_t v = map_->version();
-  if (e.version == v && e.px == p.x() && e.py == p.y() && e.h_in == h_in && e.h_out == h_out) {
-    ++counters_.turn_hits;
-    return e.free;
+  if (e.version != 0 && e.px == p.x() && e.py == p.y() && e.h_in == h_in && e.h_out == h_out) {
+    // The turn check reads the cells within the apex radius of p.
+    const double reach = checker_->radii().outer_m + map_->resolution_m();
+    if (e.version == v || map_->UnchangedSince(e.version, map_->WorldToCell(p - Vec2(reach, reach)),
+                                               map_->WorldToCell(p + Vec2(reach, reach)))) {
+      e.version = v;
+      ++counters_.turn_hits;
+      return e.free;
+    }
   }
   ++counters_.turn_checks;
   e = {p.x(), p.y(), h_in, h_out, v, checker_->TurnFree(p, h_in, h_out)};

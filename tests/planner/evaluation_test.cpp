@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
 #include "tests/planner/test_maps.hpp"
 
 namespace pe::planner {
@@ -149,6 +152,52 @@ TEST(Evaluation, MapChangesReachCachedSegments) {
   b.map.MarkOccupied(fresh);
   b.evaluator.Evaluate(p, 0.0, eval);
   EXPECT_TRUE(p.collides);
+}
+
+// The caches keep entries that a map change did not reach: whatever the changes, a cached answer
+// equals a fresh check, and entries far from the changes keep serving.
+TEST(Evaluation, CachedChecksEqualFreshOnesWhileTheMapGrows) {
+  OccupancyGrid g = test::FreeMap();
+  Bench b(g);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(0.3, g.width_m() - 0.3);
+  std::uniform_real_distribution<double> ua(-kPi, kPi);
+  std::vector<std::pair<Vec2, Vec2>> segments;
+  for (int i = 0; i < 60; ++i) {
+    const Vec2 a(u(rng), u(rng));
+    const Vec2 b2 =
+        a + (0.2 + 2.0 * (rng() % 100) / 100.0) * Vec2(std::cos(ua(rng)), std::sin(ua(rng)));
+    segments.push_back({a, b2});
+  }
+  int blocked = 0;
+  for (int round = 0; round < 200; ++round) {
+    // A few new obstacle cells somewhere, as the mapping task adds them.
+    std::vector<CellIndex> fresh;
+    for (int k = 0; k < 3; ++k) {
+      const CellIndex c = g.WorldToCell({u(rng), u(rng)});
+      if (g.At(c) == Cell::kOccupied) continue;
+      g.Set(c, Cell::kOccupied);
+      fresh.push_back(c);
+    }
+    b.map.MarkOccupied(fresh);
+    for (int k = 0; k < 20; ++k) {
+      const auto& [a, e] = segments[rng() % segments.size()];
+      const FootprintChecker::Hits want = b.checker.SegmentCollisions(a, e);
+      const FootprintChecker::Hits got = b.evaluator.SegmentCollisions(a, e);
+      ASSERT_EQ(got.runs, want.runs) << "round " << round;
+      ASSERT_EQ(got.cells, want.cells) << "round " << round;
+      blocked += want.runs > 0;
+      const double h_in = ua(rng);
+      Path turn = b.Make({a, e});
+      Evaluation eval(10.0, 1.0, 1.0, 2);
+      b.evaluator.Evaluate(turn, h_in, eval);
+      ASSERT_EQ(turn.first_blocked_turn == 0,
+                !b.checker.TurnFree(a, h_in, SegmentHeading(turn, 0, h_in)))
+          << "round " << round;
+    }
+  }
+  EXPECT_GT(blocked, 100) << "the obstacles should reach many segments";
+  EXPECT_GT(b.evaluator.counters().segment_hits, 1000u) << "the cache should keep serving";
 }
 
 }  // namespace
