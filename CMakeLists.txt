@@ -25,8 +25,11 @@ if(PE_WERROR)
 endif()
 if(PE_SANITIZE)
   # GCC 12's -Wmaybe-uninitialized misfires under the sanitizers' instrumentation (std::optional
-  # of an Eigen vector, std::regex); the Release build keeps the warning as an error.
-  add_compile_options(-Wno-maybe-uninitialized)
+  # of an Eigen vector, std::regex); the Release build keeps the warning as an error. Clang (the
+  # asan preset) has no such warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   # No vptr check: LCM 1.3.1's member-function subscriptions (used by the agent's driver and the
   # tests' listeners) fail it inside LCM's own header (see lcm_bridge.cpp).
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer

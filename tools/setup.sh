@@ -2,8 +2,9 @@
 # Sets up a fresh Debian 12 machine and builds the project: installs the Debian packages the build
 # needs, makes sure LCM's multicast has a route, configures and builds into build/.
 # Usage: tools/setup.sh [--sanitize | --fuzz]   (as root, or with sudo available)
-#   --sanitize: the `asan` preset (ASan + UBSan) into build-asan/, every target but benchmarks
-#   --fuzz:     the `fuzz` preset (clang, libFuzzer) into build-fuzz/, the fuzz targets only
+#   --sanitize: the `asan` preset (clang, ASan + UBSan) into build-asan/: the unit and process
+#               test programs and the libFuzzer programs (build-asan/fuzz/)
+#   --fuzz:     the same configuration, the libFuzzer programs and their replay test only
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -33,10 +34,10 @@ if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
   $SUDO ip route add 224.0.0.0/4 dev lo
 fi
 
-# The presets are in CMakePresets.json (release -> build/, asan -> build-asan/, fuzz -> build-fuzz/).
+# The presets are in CMakePresets.json (release -> build/; asan and fuzz -> build-asan/).
 case "${1:-}" in
   "") cmake --preset release >/dev/null && cmake --build build -j "$(nproc)" ;;
-  --sanitize) cmake --preset asan >/dev/null && cmake --build build-asan -j "$(nproc)" ;;
-  --fuzz) cmake --preset fuzz >/dev/null && cmake --build --preset fuzz -j "$(nproc)" ;;
+  --sanitize) cmake --preset asan >/dev/null && cmake --build --preset asan -j "$(nproc)" ;;
+  --fuzz) cmake --preset asan >/dev/null && cmake --build --preset fuzz -j "$(nproc)" ;;
   *) echo "usage: tools/setup.sh [--sanitize | --fuzz]" >&2; exit 2 ;;
 esac
