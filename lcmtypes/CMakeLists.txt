@@ -10,7 +10,8 @@ add_custom_command(
   OUTPUT ${PE_LCM_HEADERS}
   COMMAND ${CMAKE_COMMAND} -E make_directory ${PE_LCM_OUT}
   COMMAND ${LCM_GEN} --cpp --cpp-hpath ${PE_LCM_OUT} ${PE_LCM_FILES}
-  DEPENDS ${PE_LCM_FILES}
+  COMMAND ${CMAKE_COMMAND} -DDIR=${PE_LCM_OUT}/pe -P ${CMAKE_CURRENT_SOURCE_DIR}/patch_decode.cmake
+  DEPENDS ${PE_LCM_FILES} ${CMAKE_CURRENT_SOURCE_DIR}/patch_decode.cmake
   COMMENT "lcm-gen: C++ message headers")
 add_custom_target(pe_lcmtypes_gen DEPENDS ${PE_LCM_HEADERS})
 add_library(pe_lcmtypes INTERFACE)

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "common/lcm_decode.hpp"
+
 namespace pe::sim {
 namespace {
 // LCM's default queue of 30 drops silently when full (DESIGN.md section 8).
@@ -45,7 +47,7 @@ void LcmBridge::MotorSink::Handle(const lcm::ReceiveBuffer* rbuf, const std::str
 void LcmBridge::OnMotor(const lcm::ReceiveBuffer* rbuf, int robot) {
   if (!handler_) return;
   // Undecodable (truncated, another type fingerprint) or addressed to another robot: rejected.
-  if (scratch_.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0 ||
+  if (DecodeUntrusted(scratch_, rbuf->data, static_cast<int>(rbuf->data_size)) < 0 ||
       scratch_.robot_id != robot_ids_[static_cast<std::size_t>(robot)]) {
     handler_(robot, nullptr);
     return;

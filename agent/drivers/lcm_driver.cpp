@@ -12,6 +12,7 @@
 
 #include "agent/scheduler.hpp"
 #include "common/input_error.hpp"
+#include "common/lcm_decode.hpp"
 #include "common/rle.hpp"
 
 namespace pe::agent {
@@ -86,7 +87,7 @@ void LcmDriver::OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   SensorFrame frame;
   std::string why;
   Firmware::Answer answer;
-  if (msg.decode(rbuf->data, 0, static_cast<int>(rbuf->data_size)) < 0) {
+  if (DecodeUntrusted(msg, rbuf->data, static_cast<int>(rbuf->data_size)) < 0) {
     fw_.CountUndecodable();
     why = "payload does not decode as sensor_frame_t (truncated, or built from other .lcm files)";
   } else if (!ToFrame(msg, frame, why)) {

@@ -1,7 +1,7 @@
-// The agent's frame path on fuzzed SENSORS payloads: decoded and converted by the LCM driver's
-// own code (agent/drivers/lcm_driver.cpp is included for its internal ToFrame), then handed to
-// the firmware after a valid first frame, as on the bus. Whatever comes in, nothing crashes and
-// every answer is a finite command within [-1, 1].
+// The agent's frame path on fuzzed SENSORS payloads: decoded as OnSensors does (DecodeUntrusted)
+// and converted by the LCM driver's own code (agent/drivers/lcm_driver.cpp is included for its
+// internal ToFrame), then handed to the firmware after a valid first frame, as on the bus.
+// Whatever comes in, nothing crashes and every answer is a finite command within [-1, 1].
 
 #include <cmath>
 
@@ -29,7 +29,7 @@ void CheckAnswer(const agent::Firmware::Answer& a) {
 
 PE_FUZZ_TARGET(FuzzAgentFrame) {
   pe::sensor_frame_t msg;
-  if (msg.decode(data, 0, static_cast<int>(size)) < 0) return 0;  // counted as undecodable
+  if (DecodeUntrusted(msg, data, static_cast<int>(size)) < 0) return 0;  // counted as undecodable
   agent::SensorFrame frame;
   std::string why;
   if (!agent::ToFrame(msg, frame, why)) return 0;  // counted as rejected

@@ -1,10 +1,11 @@
 // The simulator's command path on fuzzed MOTOR payloads: decoded as pe_sim's LCM bridge does
-// (an undecodable payload becomes null), then checked by simulator/link. Whatever comes in, an
-// accepted command is finite and within [-1, 1], and every rejection is counted.
+// (DecodeUntrusted: an undecodable payload becomes null), then checked by simulator/link. Whatever
+// comes in, an accepted command is finite and within [-1, 1], and every rejection is counted.
 
 #include <cmath>
 #include <pe/motor_command_t.hpp>
 
+#include "common/lcm_decode.hpp"
 #include "simulator/link.hpp"
 #include "tests/fuzz/fuzz_entry.hpp"
 
@@ -28,7 +29,7 @@ PE_FUZZ_TARGET(FuzzSimCommand) {
   NullBus bus;
   sim::Link link(bus, kNonce, sim::FaultOptions{}, 1);
   pe::motor_command_t msg;
-  const bool decoded = msg.decode(data, 0, static_cast<int>(size)) >= 0;
+  const bool decoded = DecodeUntrusted(msg, data, static_cast<int>(size)) >= 0;
   const auto before = link.counters().commands_rejected;
   const auto cmd = link.Accept(decoded ? &msg : nullptr);
   if (cmd) {

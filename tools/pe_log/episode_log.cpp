@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "common/input_error.hpp"
+#include "common/lcm_decode.hpp"
 
 namespace pe::logs {
 namespace {
@@ -13,7 +14,7 @@ namespace {
 template <typename Msg>
 std::optional<Msg> Decode(const void* data, int len) {
   Msg msg;
-  if (data == nullptr || len <= 0 || msg.decode(data, 0, len) != len) return std::nullopt;
+  if (data == nullptr || len <= 0 || DecodeUntrusted(msg, data, len) != len) return std::nullopt;
   return msg;
 }
 
