@@ -184,38 +184,53 @@ TEST(BadMessages, JunkOnTheBusIsRejectedOrClampedCountedAndTheEpisodeEndsNormall
   EXPECT_GT(episodes.back().commands_rejected, 0);
 }
 
+// One pe_agent (evader E1) on a bus of its own, fed hand-made frames by the test.
+struct LoneAgent {
+  LoneAgent()
+      : cfg(WriteConfigs(ArenaScenario(), "4")),
+        url(UniqueLcmUrl()),
+        out(url, "MOTOR_E1|TELEMETRY_E1"),
+        evader(AgentArgv("evader", "E1", cfg.evader_yaml, url)),
+        lcm(url) {}
+
+  static pe::sensor_frame_t Frame(std::int64_t tick) { return HandFrame(tick, 99); }
+  std::size_t Answers() { return out.Count("MOTOR_E1"); }
+  // Tick 0 until the (starting) agent answers.
+  bool Handshake() {
+    return lcm.good() && WaitUntil(
+                             [&] {
+                               const pe::sensor_frame_t f = Frame(0);
+                               lcm.publish("SENSORS_E1", &f);
+                               std::this_thread::sleep_for(20ms);
+                               return Answers() > 0;
+                             },
+                             20s);
+  }
+  // The next good frame; true once it is answered.
+  bool SendGood() {
+    const std::size_t before = Answers();
+    const pe::sensor_frame_t f = Frame(tick++);
+    lcm.publish("SENSORS_E1", &f);
+    return WaitUntil([&] { return Answers() > before; }, 3s);
+  }
+
+  AgentConfigs cfg;
+  std::string url;
+  RawListener out;
+  Process evader;
+  lcm::LCM lcm;
+  std::int64_t tick = 1;
+};
+
 // A lone agent fed hand-made frames: every kind of bad frame is turned away without an answer
 // that moves the robot and without a crash, and good frames are answered again afterwards.
 TEST(BadMessages, AgentSurvivesNonFiniteAndMalformedFramesAndKeepsAnswering) {
-  const AgentConfigs cfg = WriteConfigs(ArenaScenario(), "4");
-  const std::string url = UniqueLcmUrl();
-  RawListener out(url, "MOTOR_E1|TELEMETRY_E1");
-  Process evader(AgentArgv("evader", "E1", cfg.evader_yaml, url));
-  lcm::LCM lcm(url);
-  ASSERT_TRUE(lcm.good());
-  const auto frame = [](std::int64_t tick) { return HandFrame(tick, 99); };
-  const auto answers = [&] { return out.Count("MOTOR_E1"); };
-  // Handshake: tick 0 until the agent (starting) answers.
-  ASSERT_TRUE(WaitUntil(
-      [&] {
-        const pe::sensor_frame_t f = frame(0);
-        lcm.publish("SENSORS_E1", &f);
-        std::this_thread::sleep_for(20ms);
-        return answers() > 0;
-      },
-      20s))
-      << evader.Stderr();
-  std::int64_t tick = 1;
-  const auto send_good = [&] {
-    const std::size_t before = answers();
-    const pe::sensor_frame_t f = frame(tick++);
-    lcm.publish("SENSORS_E1", &f);
-    return WaitUntil([&] { return answers() > before; }, 3s);
-  };
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(send_good());
+  LoneAgent rig;
+  ASSERT_TRUE(rig.Handshake()) << rig.evader.Stderr();
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(rig.SendGood());
 
   std::vector<pe::sensor_frame_t> bad;
-  for (int k = 0; k < 12; ++k) bad.push_back(frame(tick));
+  for (int k = 0; k < 12; ++k) bad.push_back(LoneAgent::Frame(rig.tick));
   bad[0].x = kNaN;
   bad[1].theta = kInf;
   bad[2].range_distance[0] = -1.0;
@@ -234,77 +249,54 @@ TEST(BadMessages, AgentSurvivesNonFiniteAndMalformedFramesAndKeepsAnswering) {
   bad[11].ray_hit.clear();
   bad[11].ray_class.clear();
   bad[11].ray_robot.clear();
-  const std::size_t before_bad = answers();
-  for (const auto& f : bad) lcm.publish("SENSORS_E1", &f);
-  const std::string good = Encode(frame(tick));
+  const std::size_t before_bad = rig.Answers();
+  for (const auto& f : bad) rig.lcm.publish("SENSORS_E1", &f);
+  const std::string good = Encode(LoneAgent::Frame(rig.tick));
   for (std::size_t cut :
        {std::size_t{0}, std::size_t{1}, std::size_t{8}, good.size() / 2, good.size() - 1}) {
-    lcm.publish("SENSORS_E1", good.data(), static_cast<unsigned int>(cut));
+    rig.lcm.publish("SENSORS_E1", good.data(), static_cast<unsigned int>(cut));
   }
   pe::motor_command_t wrong_type{};
-  lcm.publish("SENSORS_E1", &wrong_type);
+  rig.lcm.publish("SENSORS_E1", &wrong_type);
   std::this_thread::sleep_for(200ms);  // under the 0.5 s frame watchdog
-  EXPECT_EQ(answers(), before_bad) << "a bad frame got an answer";
-  EXPECT_TRUE(evader.Running()) << evader.Stderr();
+  EXPECT_EQ(rig.Answers(), before_bad) << "a bad frame got an answer";
+  EXPECT_TRUE(rig.evader.Running()) << rig.evader.Stderr();
 
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(send_good()) << "no answer after the bad frames";
-  for (const auto& m : out.Decoded<pe::motor_command_t>("MOTOR_E1")) {
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(rig.SendGood()) << "no answer after the bad frames";
+  for (const auto& m : rig.out.Decoded<pe::motor_command_t>("MOTOR_E1")) {
     EXPECT_TRUE(std::isfinite(m.left) && std::abs(m.left) <= 1.0) << m.left;
     EXPECT_TRUE(std::isfinite(m.right) && std::abs(m.right) <= 1.0) << m.right;
   }
-  ASSERT_TRUE(WaitUntil([&] { return out.Count("TELEMETRY_E1") > 0; }, 3s));
+  ASSERT_TRUE(WaitUntil([&] { return rig.out.Count("TELEMETRY_E1") > 0; }, 3s));
   // Telemetry runs on sensor time; push time on until one more report comes after the junk.
-  const std::size_t reports = out.Count("TELEMETRY_E1");
-  for (int i = 0; i < 10 && out.Count("TELEMETRY_E1") == reports; ++i) send_good();
-  const auto t = out.Decoded<pe::agent_telemetry_t>("TELEMETRY_E1").back();
+  const std::size_t reports = rig.out.Count("TELEMETRY_E1");
+  for (int i = 0; i < 10 && rig.out.Count("TELEMETRY_E1") == reports; ++i) rig.SendGood();
+  const auto t = rig.out.Decoded<pe::agent_telemetry_t>("TELEMETRY_E1").back();
   EXPECT_GE(t.frames_rejected, static_cast<long>(bad.size()) + 6);
-  EXPECT_EQ(evader.Stop(3000ms), 0) << evader.Stderr();
+  EXPECT_EQ(rig.evader.Stop(3000ms), 0) << rig.evader.Stderr();
 }
 
 // Found by this test: frames whose pose is finite but far off the map (1e6, -1e9, 1e300 m) made
 // mapping walk rays for ever and the agent stopped answering. Such frames are now rejected (the
 // world's bounds are part of the agent's configuration) and counted.
 TEST(BadMessages, AgentKeepsAnsweringAfterFramesWithHugePoses) {
-  const AgentConfigs cfg = WriteConfigs(ArenaScenario(), "4");
-  const std::string url = UniqueLcmUrl();
-  RawListener out(url, "MOTOR_E1|TELEMETRY_E1");
-  Process evader(AgentArgv("evader", "E1", cfg.evader_yaml, url));
-  lcm::LCM lcm(url);
-  ASSERT_TRUE(lcm.good());
-  const auto frame = [](std::int64_t tick) { return HandFrame(tick, 99); };
-  const auto answers = [&] { return out.Count("MOTOR_E1"); };
-  // Handshake: tick 0 until the agent (starting) answers.
-  ASSERT_TRUE(WaitUntil(
-      [&] {
-        const pe::sensor_frame_t f = frame(0);
-        lcm.publish("SENSORS_E1", &f);
-        std::this_thread::sleep_for(20ms);
-        return answers() > 0;
-      },
-      20s))
-      << evader.Stderr();
-  std::int64_t tick = 1;
-  const auto send_good = [&] {
-    const std::size_t before = answers();
-    const pe::sensor_frame_t f = frame(tick++);
-    lcm.publish("SENSORS_E1", &f);
-    return WaitUntil([&] { return answers() > before; }, 3s);
-  };
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(send_good());
+  LoneAgent rig;
+  ASSERT_TRUE(rig.Handshake()) << rig.evader.Stderr();
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(rig.SendGood());
 
   // Huge but finite poses far off the map: the agent must neither crash nor hang.
   for (const double far : {1e6, -1e9, 1e300}) {
-    pe::sensor_frame_t f = frame(tick++);
+    pe::sensor_frame_t f = LoneAgent::Frame(rig.tick++);
     f.x = far;
     f.y = -far;
-    const std::size_t before = answers();
-    lcm.publish("SENSORS_E1", &f);
-    WaitUntil([&] { return answers() > before; }, 2s);
-    ASSERT_TRUE(evader.Running()) << "pe_agent died on a pose of " << far << ": "
-                                  << evader.Stderr();
+    const std::size_t before = rig.Answers();
+    rig.lcm.publish("SENSORS_E1", &f);
+    WaitUntil([&] { return rig.Answers() > before; }, 2s);
+    ASSERT_TRUE(rig.evader.Running())
+        << "pe_agent died on a pose of " << far << ": " << rig.evader.Stderr();
   }
-  for (int i = 0; i < 5; ++i) ASSERT_TRUE(send_good()) << "no answer after the huge poses";
-  EXPECT_EQ(evader.Stop(3000ms), 0) << evader.Stderr();
+  for (int i = 0; i < 5; ++i) ASSERT_TRUE(rig.SendGood()) << "no answer after the huge poses";
+  EXPECT_EQ(rig.evader.Stop(3000ms), 0) << rig.evader.Stderr();
 }
 
 }  // namespace
