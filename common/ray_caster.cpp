@@ -67,19 +67,19 @@ double StaticRayCaster::Cast(const Vec2& origin, const Vec2& dir, double max_ran
     // Near an obstacle: cell by cell from the point at t until a hit, the range, or a cell
     // with room to leap again.
     CellWalk w(px, py, dir.x(), dir.y(), t);
-    bool leap_again = false;
+    int leap_cells = 0;  // > 0: room found to leap again, from the cell the walk stopped in
     for (int walked = 0; w.t <= max_t; ++walked) {
       const int r = Room(w.ix, w.iy);
       if (r == 0) return w.t * res;
       // Leap from here (not from the outer loop, which might round t back into the last cell).
       if (walked > 0 && r - 1 >= kMinLeap) {
-        leap_again = true;
+        leap_cells = r - 1;
         break;
       }
       w.Step();
     }
-    t = w.t + (leap_again ? Room(w.ix, w.iy) - 1 : 0);
-    if (!leap_again || t > max_t) return max_range_m;
+    t = w.t + leap_cells;
+    if (leap_cells == 0 || t > max_t) return max_range_m;
   }
 }
 
