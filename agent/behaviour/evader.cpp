@@ -10,7 +10,8 @@ EvaderBehaviour::EvaderBehaviour(const Vec2& goal, const EvaderSettings& setting
       settings_(settings),
       rng_(settings.seed),
       clock_(kModeNames.size()),
-      rechoose_(settings.rechoose_hz) {}
+      rechoose_(settings.rechoose_hz),
+      fields_(FieldCache::NearClearanceFor(settings.seeds)) {}
 
 BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
   if (in.other_seen) last_seen_s_ = in.now_s;
@@ -79,7 +80,7 @@ void EvaderBehaviour::UpdateHidingPoint(const BehaviourInput& in) {
   }
   if (!need) return;
   const std::optional<VisibilityChoice> choice =
-      MinVisibility(field, cands, ss, rng_, here, settings_.evade_radius_m);
+      MinVisibility(fields_.Scoring(in.belief), cands, ss, rng_, here, settings_.evade_radius_m);
   if (!choice) return;  // nowhere to hide: keep heading for the goal
   hide_ = choice->point;
   hide_score_ = choice->score;

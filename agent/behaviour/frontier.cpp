@@ -113,7 +113,10 @@ std::optional<Vec2> NearestFrontier(const OccupancyGrid& belief, const SeedCandi
 }
 
 FrontierBehaviour::FrontierBehaviour(const FrontierSettings& settings)
-    : settings_(settings), clock_(kModeNames.size()), rechoose_(settings.rechoose_hz) {}
+    : settings_(settings),
+      clock_(kModeNames.size()),
+      rechoose_(settings.rechoose_hz),
+      fields_(FieldCache::NearClearanceFor(settings.seeds)) {}
 
 BehaviourOutput FrontierBehaviour::Step(const BehaviourInput& in) {
   if (walking_ && in.now_s >= walk_until_s_) {

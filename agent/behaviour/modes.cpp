@@ -13,27 +13,53 @@ void ModeClock::Update(double now_s, int mode) {
   current_ = mode;
 }
 
+FieldCache::FieldCache(double near_clearance_m) : near_(VisibilityField::Near(near_clearance_m)) {}
+
 bool FieldCache::Update(const OccupancyGrid& belief) {
-  if (!built_) {
-    field_.Build(belief);
-    built_ = true;
+  if (built_ && near_.Update(belief)) {
+    // Cheaper to derive a rebuilt near field from a fresh full one than to transform twice.
+    if (!near_.last_change_local()) {
+      full_.Build(belief);
+      near_.BuildFrom(full_);
+    }
     return true;
   }
-  return field_.Update(belief);
+  if (built_) return false;
+  full_.Build(belief);
+  near_.BuildFrom(full_);
+  built_ = true;
+  return true;
+}
+
+const VisibilityField& FieldCache::Scoring(const OccupancyGrid& belief) {
+  assert(built_);
+  full_.Update(belief);
+  return full_;
 }
 
 const SeedCandidates& CandidateCache::Update(const VisibilityField& field, const Vec2& start,
                                              const SeedSettings& settings) {
   const CellIndex c = field.CellOf(start);
   // A fill from a passable cell is that cell's component: the same from anywhere inside it.
-  if (cands_ && field_ == &field && fingerprint_ == field.fingerprint() && from_own_cell_ &&
-      reach_->Reachable(c.x, c.y)) {
-    return *cands_;
+  if (cands_ && field_ == &field && !from_own_cell_ && generation_ == field.generation() &&
+      c.x == start_cell_.x && c.y == start_cell_.y) {
+    return *cands_;  // a tight start from the same cell on the same map
+  }
+  if (cands_ && field_ == &field && from_own_cell_) {
+    if (generation_ == field.generation() && reach_->Reachable(c.x, c.y)) return *cands_;
+    if (generation_ + 1 == field.generation() && field.last_change_local() &&
+        reach_->Shrink(field, settings.passage_clearance_m) && reach_->Reachable(c.x, c.y)) {
+      cands_->Shrink(field, *reach_, settings.seed_clearance_m);
+      generation_ = field.generation();
+      ++shrunk_;
+      return *cands_;
+    }
   }
   reach_.emplace(field, start, settings.passage_clearance_m, settings.start_radius_m);
   cands_.emplace(field, *reach_, settings.seed_clearance_m);
   field_ = &field;
-  fingerprint_ = field.fingerprint();
+  generation_ = field.generation();
+  start_cell_ = c;
   // The fill only takes passable cells, so the start cell is in it exactly when it was passable.
   from_own_cell_ = reach_->Reachable(c.x, c.y);
   ++recomputed_;

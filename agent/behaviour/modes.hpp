@@ -2,6 +2,7 @@
 // What the pursuer's and the evader's behaviour state machines see and decide each step, the
 // accounting of time per mode (the paper's Fig. 6), and the cached visibility field both use.
 
+#include <algorithm>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -53,21 +54,35 @@ class ModeClock {
   double last_s_ = 0.0;
 };
 
-// The visibility field of the latest belief, rebuilt only when the occupied cells changed.
+// The visibility fields of the latest belief, brought up to date only when the occupied cells
+// changed. The near field (clearance, reachability, candidates, one point's score) follows every
+// Update; the full field, whose long ray steps pay off when many seeds are scored, only when it is
+// asked for: most re-chooses score no seed, and bringing a full field up to date after a new wall
+// costs much more than a near one.
 class FieldCache {
  public:
-  // Returns true when the field was (re)built.
+  // The clearance a behaviour's seed settings test cells for.
+  static double NearClearanceFor(const SeedSettings& s) {
+    return std::max(s.seed_clearance_m, s.passage_clearance_m);
+  }
+  // near_clearance_m: the largest clearance the near field is asked about.
+  explicit FieldCache(double near_clearance_m);
+  // Returns true when the occupied cells changed.
   bool Update(const OccupancyGrid& belief);
-  const VisibilityField& field() const { return field_; }
+  const VisibilityField& field() const { return near_; }
+  // The full field of `belief` (the one the last Update was given), for scoring many seeds.
+  const VisibilityField& Scoring(const OccupancyGrid& belief);
 
  private:
-  VisibilityField field_;
+  VisibilityField near_;
+  VisibilityField full_;
   bool built_ = false;
 };
 
 // The reachable set and seed candidates for the latest field, recomputed only when the field
 // changed or the robot is no longer inside the cached reachable set (a re-choose on an unchanged
-// map then costs only the scoring).
+// map then costs only the scoring). A local change (new walls seen) shrinks them in place when
+// that gives the same sets as a fresh fill.
 class CandidateCache {
  public:
   // The candidates for a robot at `start` on `field` (which must outlive the cache's use of it).
@@ -75,16 +90,20 @@ class CandidateCache {
                                const SeedSettings& settings);
   // The reachable set behind the last candidates (Update first).
   const ReachableSet& reach() const { return *reach_; }
-  // How many times the candidates were recomputed; for tests and benchmarks.
+  // How many times the candidates were recomputed in full, and brought up to date in place after
+  // a local change of the field; for tests and benchmarks.
   int recomputed() const { return recomputed_; }
+  int shrunk() const { return shrunk_; }
 
  private:
   std::optional<ReachableSet> reach_;
   std::optional<SeedCandidates> cands_;
   const VisibilityField* field_ = nullptr;
-  std::uint64_t fingerprint_ = 0;
-  bool from_own_cell_ = false;  // the fill started at the robot's own cell (not a tight start)
+  std::uint64_t generation_ = 0;  // the field's generation the candidates are for
+  CellIndex start_cell_{-1, -1};  // where the robot was (a tight start fills from around it)
+  bool from_own_cell_ = false;    // the fill started at the robot's own cell (not a tight start)
   int recomputed_ = 0;
+  int shrunk_ = 0;
 };
 
 // A rate limit on the passed-in clock: Ready() at most once per period.

@@ -9,7 +9,8 @@ PursuerBehaviour::PursuerBehaviour(const PursuerSettings& settings)
     : settings_(settings),
       rng_(settings.seed),
       clock_(kModeNames.size()),
-      rechoose_(settings.rechoose_hz) {}
+      rechoose_(settings.rechoose_hz),
+      fields_(FieldCache::NearClearanceFor(settings.seeds)) {}
 
 BehaviourOutput PursuerBehaviour::Step(const BehaviourInput& in) {
   now_s_ = in.now_s;
@@ -108,11 +109,11 @@ void PursuerBehaviour::UpdateSeed(const BehaviourInput& in) {
   }
   if (!need) return;
 
-  std::optional<VisibilityChoice> choice = Choose(cands);
+  std::optional<VisibilityChoice> choice = Choose(cands, in.belief);
   if (!choice && mode_ == PursuerMode::kSmartSeeding) {
     // No room around the last sighting: explore instead.
     EnterSearch(PursuerMode::kExplore, in.now_s);
-    choice = Choose(cands);
+    choice = Choose(cands, in.belief);
   }
   if (!choice) return;  // nowhere to go on this map: keep the previous goal
   ++choices_;
@@ -122,8 +123,9 @@ void PursuerBehaviour::UpdateSeed(const BehaviourInput& in) {
   have_seed_ = true;
 }
 
-std::optional<VisibilityChoice> PursuerBehaviour::Choose(const SeedCandidates& cands) {
-  const VisibilityField& field = fields_.field();
+std::optional<VisibilityChoice> PursuerBehaviour::Choose(const SeedCandidates& cands,
+                                                         const OccupancyGrid& belief) {
+  const VisibilityField& field = fields_.Scoring(belief);
   if (mode_ == PursuerMode::kSmartSeeding && !track_.empty()) {
     const std::vector<Vec2> predicted = PredictedPoints(now_s_);
     return SmartSeeding(field, cands, track_.last().position, predicted, settings_.seeds,

@@ -69,7 +69,7 @@ class PursuerBehaviour {
   void EnterSearch(PursuerMode mode, double now_s);
   // Chooses or re-chooses the explore / smart seed when due and allowed.
   void UpdateSeed(const BehaviourInput& in);
-  std::optional<VisibilityChoice> Choose(const SeedCandidates& cands);
+  std::optional<VisibilityChoice> Choose(const SeedCandidates& cands, const OccupancyGrid& belief);
   double Rescore(const Vec2& target) const;
   // Algorithm 3's score plus the unknown-area term (explore mode).
   double ExploreScore(const Vec2& p) const;

@@ -126,12 +126,52 @@ std::uint64_t OccupancyFingerprint(const OccupancyGrid& belief) {
   return h;
 }
 
+VisibilityField VisibilityField::Near(double max_clearance_m) {
+  assert(max_clearance_m > 0.0);
+  VisibilityField f;
+  f.near_clearance_m_ = max_clearance_m;
+  return f;
+}
+
+void VisibilityField::BuildFrom(const VisibilityField& full) {
+  assert(full.near_clearance_m_ == 0.0 && !full.empty());
+  const double clearance_m = near_clearance_m_;
+  const std::uint64_t generation = generation_;
+  *this = full;
+  near_clearance_m_ = clearance_m;
+  generation_ = generation + 1;
+  last_change_local_ = false;
+  lowered_.clear();
+  SetCap();
+  if (cap_cells_ >= full.cap_cells_) return;
+  for (std::size_t i = 0; i < dist_.size(); ++i) {
+    if (dist_[i] > cap_cells_) {
+      dist_[i] = cap_cells_;
+      step_[i] = CodeFromDistance(cap_cells_);
+    }
+  }
+}
+
+void VisibilityField::SetCap() {
+  // ClearanceM needs the centre distance up to clearance / res + sqrt(2) / 2; a cell more keeps
+  // the comparison exact, and 16 cells keep the rays' steps from getting short.
+  cap_cells_ =
+      near_clearance_m_ > 0.0
+          ? std::min(kDistCapCells, static_cast<float>(std::max(
+                                        16.0, near_clearance_m_ / res_m_ + 0.5 * kSqrt2 + 1.0)))
+          : kDistCapCells;
+}
+
 void VisibilityField::Build(const OccupancyGrid& belief) {
   width_ = belief.width();
   height_ = belief.height();
   res_m_ = belief.resolution_m();
   origin_ = belief.origin();
+  SetCap();
   fingerprint_ = OccupancyFingerprint(belief);
+  ++generation_;
+  last_change_local_ = false;
+  lowered_.clear();
   const int pw = width_ + 2;
   const int ph = height_ + 2;
   const std::size_t n = static_cast<std::size_t>(pw) * static_cast<std::size_t>(ph);
@@ -165,7 +205,7 @@ void VisibilityField::Build(const OccupancyGrid& belief) {
     for (int ix = 0; ix < pw; ++ix) f[ix] = sq[row + ix];
     Edt1d(f, d, v, z);
     for (int ix = 0; ix < pw; ++ix) {
-      dist_[row + ix] = std::min(kDistCapCells, static_cast<float>(std::sqrt(d[ix])));
+      dist_[row + ix] = std::min(cap_cells_, static_cast<float>(std::sqrt(d[ix])));
     }
   }
   // Byte codes of the safe step for ray marching: small enough to stay in the cache.
@@ -200,6 +240,9 @@ bool VisibilityField::AddBlockedWithin(std::span<const CellIndex> cells, std::si
     fingerprint_ += CellHash(static_cast<std::size_t>(c.y) * width_ + c.x);
     queue.push_back({c.x + 1, c.y + 1, c.x + 1, c.y + 1});
   }
+  if (queue.empty()) return true;  // nothing changed
+  ++generation_;
+  last_change_local_ = false;  // until the fill is complete
   // The blocking ring has distance 0, so the fill never leaves the padded grid.
   for (std::size_t head = 0; head < queue.size(); ++head) {
     if (head >= max_visits) return false;
@@ -218,6 +261,10 @@ bool VisibilityField::AddBlockedWithin(std::span<const CellIndex> cells, std::si
       }
     }
   }
+  // Every queue entry is a cell whose distance was lowered.
+  lowered_.resize(queue.size());
+  for (std::size_t k = 0; k < queue.size(); ++k) lowered_[k] = {queue[k].x - 1, queue[k].y - 1};
+  last_change_local_ = true;
   return true;
 }
 
@@ -448,9 +495,13 @@ double VisibilityField::ClearanceM(const Vec2& p) const {
                     static_cast<int>(std::floor((p.y() - origin_.y()) * inv_res)));
 }
 
-std::vector<std::uint8_t> VisibilityField::ClearMask(double clearance_m) const {
+float VisibilityField::ClearNeedCells(double clearance_m) const {
   // ClearanceM >= c  <=>  centre distance >= c / res + sqrt(2) / 2 (and the cell not blocking).
-  const float need = static_cast<float>(std::max(clearance_m / res_m_ + 0.5 * kSqrt2, 1e-6));
+  return static_cast<float>(std::max(clearance_m / res_m_ + 0.5 * kSqrt2, 1e-6));
+}
+
+std::vector<std::uint8_t> VisibilityField::ClearMask(double clearance_m) const {
+  const float need = ClearNeedCells(clearance_m);
   std::vector<std::uint8_t> mask(static_cast<std::size_t>(width_) * height_);
   const std::size_t pw = static_cast<std::size_t>(width_) + 2;
   for (int iy = 0; iy < height_; ++iy) {
@@ -515,6 +566,100 @@ ReachableSet::ReachableSet(const VisibilityField& field, const Vec2& start,
   count_ = queue.size();
 }
 
+bool ReachableSet::Shrink(const VisibilityField& field, double passage_clearance_m) {
+  assert(field.width() == width_ && field.height() == height_ && field.last_change_local());
+  // reach_ values while shrinking: 1 in the set, 2 lost (in the set before, now too tight), 3 lost
+  // and put in a cluster.
+  constexpr std::uint8_t kIn = 1, kLost = 2, kClustered = 3;
+  const auto idx = [this](int ix, int iy) {
+    return static_cast<std::size_t>(iy) * static_cast<std::size_t>(width_) +
+           static_cast<std::size_t>(ix);
+  };
+  const auto on_map = [this](int ix, int iy) {
+    return ix >= 0 && iy >= 0 && ix < width_ && iy < height_;
+  };
+  std::vector<CellIndex> lost;
+  for (const CellIndex& c : field.lowered()) {
+    std::uint8_t& r = reach_[idx(c.x, c.y)];
+    if (r != kIn || field.HasClearance(c.x, c.y, passage_clearance_m)) continue;
+    r = kLost;
+    lost.push_back(c);
+  }
+  if (lost.empty()) return true;
+  count_ -= lost.size();
+  constexpr int kDx[4] = {1, -1, 0, 0};
+  constexpr int kDy[4] = {0, 0, 1, -1};
+  // A path of the old set that enters the lost cells stays in one 4-connected cluster of them
+  // until it leaves again next to that cluster. So the set is still one component when, for
+  // every cluster, the set's cells next to it are connected to each other: checked by a fill
+  // within the cluster's box and a margin for the detour. A big cluster is cheaper to redo.
+  constexpr int kMarginCells = 16;
+  const std::size_t max_window = reach_.size() / 8;
+  std::vector<CellIndex> cluster, queue;
+  std::vector<std::uint8_t> mark;  // window-local: 1 next to the cluster (to reach), 2 reached
+  bool connected = true;
+  for (const CellIndex& start : lost) {
+    if (!connected) break;
+    if (reach_[idx(start.x, start.y)] == kClustered) continue;
+    cluster.assign(1, start);
+    reach_[idx(start.x, start.y)] = kClustered;
+    CellIndex lo = start, hi = start;
+    for (std::size_t head = 0; head < cluster.size(); ++head) {
+      const CellIndex c = cluster[head];
+      for (int k = 0; k < 4; ++k) {
+        const int nx = c.x + kDx[k], ny = c.y + kDy[k];
+        if (!on_map(nx, ny) || reach_[idx(nx, ny)] != kLost) continue;
+        reach_[idx(nx, ny)] = kClustered;
+        cluster.push_back({nx, ny});
+        lo = {std::min(lo.x, nx), std::min(lo.y, ny)};
+        hi = {std::max(hi.x, nx), std::max(hi.y, ny)};
+      }
+    }
+    const int x0 = std::max(lo.x - kMarginCells, 0), x1 = std::min(hi.x + kMarginCells, width_ - 1);
+    const int y0 = std::max(lo.y - kMarginCells, 0),
+              y1 = std::min(hi.y + kMarginCells, height_ - 1);
+    const int ww = x1 - x0 + 1;
+    const std::size_t window = static_cast<std::size_t>(ww) * static_cast<std::size_t>(y1 - y0 + 1);
+    if (window > max_window) {
+      connected = false;
+      break;
+    }
+    mark.assign(window, 0);
+    const auto local = [&](int ix, int iy) {
+      return static_cast<std::size_t>(iy - y0) * static_cast<std::size_t>(ww) +
+             static_cast<std::size_t>(ix - x0);
+    };
+    std::size_t pending = 0;
+    for (const CellIndex& c : cluster) {
+      for (int k = 0; k < 4; ++k) {
+        const int nx = c.x + kDx[k], ny = c.y + kDy[k];
+        if (!on_map(nx, ny) || reach_[idx(nx, ny)] != kIn || mark[local(nx, ny)] != 0) continue;
+        mark[local(nx, ny)] = 1;
+        ++pending;
+        if (pending == 1) queue.assign(1, {nx, ny});
+      }
+    }
+    if (pending == 0) continue;  // the cluster was all the set held here
+    mark[local(queue[0].x, queue[0].y)] = 2;
+    --pending;
+    for (std::size_t head = 0; head < queue.size() && pending > 0; ++head) {
+      const CellIndex c = queue[head];
+      for (int k = 0; k < 4; ++k) {
+        const int nx = c.x + kDx[k], ny = c.y + kDy[k];
+        if (nx < x0 || nx > x1 || ny < y0 || ny > y1 || reach_[idx(nx, ny)] != kIn) continue;
+        std::uint8_t& m = mark[local(nx, ny)];
+        if (m == 2) continue;
+        pending -= m;  // next to the cluster, and now known to be connected
+        m = 2;
+        queue.push_back({nx, ny});
+      }
+    }
+    connected = pending == 0;
+  }
+  for (const CellIndex& c : lost) reach_[idx(c.x, c.y)] = 0;
+  return connected && count_ > 0;
+}
+
 SeedCandidates::SeedCandidates(const VisibilityField& field, const ReachableSet& reach,
                                double seed_clearance_m)
     : field_(&field) {
@@ -531,6 +676,30 @@ SeedCandidates::SeedCandidates(const VisibilityField& field, const ReachableSet&
     std::size_t count = 0;
     for (int ix = 0; ix < w; ++ix) count += row[ix];
     row_start_[static_cast<std::size_t>(iy) + 1] = row_start_[static_cast<std::size_t>(iy)] + count;
+  }
+}
+
+void SeedCandidates::Shrink(const VisibilityField& field, const ReachableSet& reach,
+                            double seed_clearance_m) {
+  const int w = field.width();
+  std::vector<std::size_t> row_count(row_start_.size() - 1);
+  for (std::size_t iy = 0; iy < row_count.size(); ++iy) {
+    row_count[iy] = row_start_[iy + 1] - row_start_[iy];
+  }
+  bool changed = false;
+  for (const CellIndex& c : field.lowered()) {
+    std::uint8_t& cand = is_candidate_[static_cast<std::size_t>(c.y) * w + c.x];
+    if (cand == 0 ||
+        (reach.Reachable(c.x, c.y) && field.HasClearance(c.x, c.y, seed_clearance_m))) {
+      continue;
+    }
+    cand = 0;
+    --row_count[static_cast<std::size_t>(c.y)];
+    changed = true;
+  }
+  if (!changed) return;
+  for (std::size_t iy = 0; iy < row_count.size(); ++iy) {
+    row_start_[iy + 1] = row_start_[iy] + row_count[iy];
   }
 }
 

@@ -56,6 +56,10 @@ class RayTable {
 // to date incrementally when cells only became occupied (the usual case while mapping). Distances
 // are exact up to a cap of about 97 cells and clamped there (nothing needs more). It keeps no
 // reference to the grid.
+//
+// A near field (Near) keeps distances only as far as a clearance test needs. It answers the same
+// (rays with shorter steps), and a new wall lowers distances only that far around it, which is
+// most of the cost of keeping a full field up to date while mapping.
 class VisibilityField {
  public:
   // Update rebuilds instead of updating locally beyond this many new occupied cells.
@@ -63,7 +67,12 @@ class VisibilityField {
 
   VisibilityField() = default;
   explicit VisibilityField(const OccupancyGrid& belief) { Build(belief); }
+  // An empty near field: exact distances enough for ClearanceM tests up to max_clearance_m.
+  static VisibilityField Near(double max_clearance_m);
   void Build(const OccupancyGrid& belief);
+  // Build from a full field of the same belief (cheaper than a distance transform); for a near
+  // field.
+  void BuildFrom(const VisibilityField& full);
   // Brings the field up to date with `belief` (same size, resolution and origin: locally, by a
   // brushfire from the new occupied cells; a cleared cell or another geometry: Build). Returns
   // true when the occupied cells changed. Costs one pass over the cells plus the changed region.
@@ -78,6 +87,13 @@ class VisibilityField {
   double resolution_m() const { return res_m_; }
   // Hash of the occupied cells the field was built from (see OccupancyFingerprint).
   std::uint64_t fingerprint() const { return fingerprint_; }
+  // Bumped by every Build and by every Update or AddBlocked that changed something.
+  std::uint64_t generation() const { return generation_; }
+  // True when the last change was local (a brushfire, not a Build); lowered() then holds every
+  // cell whose distance it lowered (belief coordinates, with repeats), so that what was derived
+  // from the previous generation can be brought up to date instead of redone.
+  bool last_change_local() const { return last_change_local_; }
+  std::span<const CellIndex> lowered() const { return lowered_; }
 
   // Same result as pe::CastRay on the grid it was built from (to floating-point rounding): the
   // distance along the unit vector dir to the first blocking cell, or max_range_m.
@@ -118,6 +134,10 @@ class VisibilityField {
   double ClearanceM(const Vec2& p) const;
   // Per cell (row-major, width x height): 1 where ClearanceM >= clearance_m.
   std::vector<std::uint8_t> ClearMask(double clearance_m) const;
+  // ClearanceM(ix, iy) >= clearance_m for a cell on the map (ClearMask's test).
+  bool HasClearance(int ix, int iy, double clearance_m) const {
+    return CentreDistance(ix, iy) >= ClearNeedCells(clearance_m);
+  }
 
  private:
   // AddBlocked that gives up (returning false, the field half updated) after max_visits cells.
@@ -128,6 +148,9 @@ class VisibilityField {
   bool March(const Vec2& origin, const RayConst* rays, std::size_t n, double max_range_m,
              double* out, ScoreBounds bounds) const;
 
+  void SetCap();
+  // The centre distance [cells] at and above which a cell has clearance_m.
+  float ClearNeedCells(double clearance_m) const;
   // Distance (in cells) from a cell centre to the nearest blocking cell centre, with the map's
   // outside counted as blocking; indexed on a grid padded by one cell on each side.
   float CentreDistance(int ix, int iy) const {
@@ -141,7 +164,13 @@ class VisibilityField {
   Vec2 origin_ = Vec2::Zero();
   std::vector<float> dist_;
   std::vector<std::uint8_t> step_;  // padded; safe ray-marching step codes (see visibility.cpp)
+  // Near fields: distances are clamped at the cap this clearance needs [m]; 0: the full cap.
+  double near_clearance_m_ = 0.0;
+  float cap_cells_ = 0.0f;  // set by Build
   std::uint64_t fingerprint_ = 0;
+  std::uint64_t generation_ = 0;
+  bool last_change_local_ = false;
+  std::vector<CellIndex> lowered_;
 };
 
 // Hash of which cells are occupied (free/unknown do not matter for visibility): a cheap test of
@@ -170,6 +199,14 @@ class ReachableSet {
   std::size_t count() const { return count_; }
   // Per cell (row-major, width x height): 1 where reachable.
   const std::vector<std::uint8_t>& cells() const { return reach_; }
+
+  // Brings a set filled from the robot's own cell up to date with a local change of `field`
+  // (field.lowered(), which must be the one change since the set was made). The cells that lost
+  // their passage clearance drop out; the set is still one component when the cells next to
+  // them are still connected to each other (every old path through a lost cell then has a
+  // detour), which a fill within a window around them checks. Returns false when it cannot show
+  // that (a new wall may have cut the set): then the set is not valid and needs a fresh fill.
+  bool Shrink(const VisibilityField& field, double passage_clearance_m);
 
  private:
   int width_ = 0;
@@ -201,6 +238,9 @@ class SeedCandidates {
   bool empty() const { return size() == 0; }
   std::size_t size() const { return row_start_.empty() ? 0 : row_start_.back(); }
   bool Contains(const Vec2& p) const;
+  // After reach.Shrink for the same change of `field`: drops the cells that left the reachable
+  // set or lost the seed clearance (all of them are in field.lowered()).
+  void Shrink(const VisibilityField& field, const ReachableSet& reach, double seed_clearance_m);
 
   // n seeds drawn uniformly (with replacement) over all candidate cells; seeds are cell centres.
   std::vector<Vec2> Uniform(int n, std::mt19937_64& rng) const;

@@ -20,6 +20,7 @@
 #include <random>
 #include <string>
 
+#include "agent/behaviour/modes.hpp"
 #include "agent/behaviour/visibility.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
@@ -157,7 +158,7 @@ BENCHMARK(BM_FullRechoose)->Unit(benchmark::kMillisecond);
 
 // The re-choose as the pursuer runs it after mapping added state.range(0) obstacle cells since the
 // last one (about 10 ticks of mapping at 2 Hz): the field brought up to date incrementally, the
-// reachable set and candidates recomputed (the map changed), Algorithm 3.
+// reachable set and candidates brought up to date by the pursuer's CandidateCache, Algorithm 3.
 void BM_FullRechooseAfterNewCells(benchmark::State& state) {
   const SeedSettings s = Settings();
   const int new_cells = static_cast<int>(state.range(0));
@@ -182,18 +183,24 @@ void BM_FullRechooseAfterNewCells(benchmark::State& state) {
   const VisibilityField base(before);
   const Vec2 start = Start(base);
   std::mt19937_64 rng(1);
-  VisibilityField field;
+  VisibilityField field = base;
+  CandidateCache primed;
+  primed.Update(field, start, s);
+  int in_place = 0;
   for (auto _ : state) {
     state.PauseTiming();
     field = base;
+    CandidateCache cache = primed;
     state.ResumeTiming();
     field.Update(g_map);
-    const ReachableSet reach(field, start, s.passage_clearance_m, s.start_radius_m);
-    const SeedCandidates cands(field, reach, s.seed_clearance_m);
+    const SeedCandidates& cands = cache.Update(field, start, s);
     benchmark::DoNotOptimize(MaxVisibility(field, cands, s, rng));
+    in_place += cache.shrunk();
   }
   AddContext(state);
   state.counters["new_cells"] = new_cells;
+  // Share of re-chooses whose candidates were brought up to date in place (not refilled).
+  state.counters["in_place"] = benchmark::Counter(in_place, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_FullRechooseAfterNewCells)->Arg(10)->Arg(100)->Unit(benchmark::kMillisecond);
 

@@ -162,10 +162,10 @@ TEST(CandidateCacheTest, RecomputesOnlyWhenTheMapChangesOrTheRobotLeavesTheReach
   for (int y = 0; y < 150; ++y) {
     if (y < 60 || y > 90) g.Set(150, y, Cell::kOccupied);
   }
-  FieldCache fields;
+  const SeedSettings s;
+  FieldCache fields(FieldCache::NearClearanceFor(s));
   fields.Update(g);
   CandidateCache cache;
-  const SeedSettings s;
   const SeedCandidates& first = cache.Update(fields.field(), In(40, 40), s);
   EXPECT_TRUE(first.Contains(In(250, 75)));
   cache.Update(fields.field(), In(60, 90), s);  // moved, same map: reused

@@ -3,8 +3,10 @@
 // seeds keep clear of obstacles and within their disc.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
+#include "agent/behaviour/modes.hpp"
 #include "agent/behaviour/visibility.hpp"
 
 namespace pe::behaviour {
@@ -448,6 +450,88 @@ TEST(VisibilityTest, NoCandidatesGivesNoChoice) {
   std::mt19937_64 rng(1);
   EXPECT_FALSE(MaxVisibility(field, cands, settings, rng).has_value());
   EXPECT_FALSE(MinVisibility(field, cands, settings, rng).has_value());
+}
+
+TEST(VisibilityTest, CandidatesBroughtUpToDateInPlaceEqualAFreshFill) {
+  // Walls appear a few cells at a time, as the mapping task sees them; some close doors. Whether
+  // the cache shrinks its sets in place or fills afresh, they must equal a fresh fill's.
+  OccupancyGrid g = Box(240, 160);
+  FillRect(g, 120, 1, 121, 60, Cell::kOccupied);  // two rooms joined by a door at y 61..99
+  FillRect(g, 120, 100, 121, 158, Cell::kOccupied);
+  const Vec2 robot = In(40, 80);
+  const SeedSettings s;
+  FieldCache fields(FieldCache::NearClearanceFor(s));
+  CandidateCache cache;
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<int> x(2, 237), y(2, 157), len(1, 25), coin(0, 1);
+  for (int round = 0; round < 80; ++round) {
+    if (round == 60) FillRect(g, 120, 61, 121, 99, Cell::kOccupied);  // the door closes
+    const int x0 = x(rng), y0 = y(rng), n = len(rng);
+    const bool horizontal = coin(rng) == 1;
+    for (int k = 0; k < n; ++k) {
+      const int cx = horizontal ? x0 + k : x0, cy = horizontal ? y0 : y0 + k;
+      if (std::hypot(cx - 40, cy - 80) > 20) FillRect(g, cx, cy, cx, cy, Cell::kOccupied);
+    }
+    fields.Update(g);
+    const SeedCandidates& kept = cache.Update(fields.field(), robot, s);
+    const ReachableSet fresh_reach(fields.field(), robot, s.passage_clearance_m, s.start_radius_m);
+    const SeedCandidates fresh(fields.field(), fresh_reach, s.seed_clearance_m);
+    ASSERT_EQ(cache.reach().count(), fresh_reach.count()) << "round " << round;
+    ASSERT_EQ(cache.reach().cells(), fresh_reach.cells()) << "round " << round;
+    ASSERT_EQ(kept.size(), fresh.size()) << "round " << round;
+    for (int iy = 0; iy < g.height(); ++iy) {
+      for (int ix = 0; ix < g.width(); ++ix) {
+        const Vec2 p = g.CellCenter(ix, iy);
+        ASSERT_EQ(kept.Contains(p), fresh.Contains(p))
+            << "round " << round << " " << ix << "," << iy;
+      }
+    }
+  }
+  // Both ways were taken: in place for most walls, afresh for the door and for big changes.
+  EXPECT_GT(cache.shrunk(), 20);
+  EXPECT_GT(cache.recomputed(), 1);
+  EXPECT_FALSE(cache.reach().Reachable(200, 80));  // the right room is cut off
+}
+
+TEST(VisibilityTest, NearFieldAnswersClearanceAndRaysAsTheFullFieldDoes) {
+  // The near field keeps distances only as far as its clearance needs; its clearance tests must
+  // equal the full field's, its rays the exact cast's, built afresh and kept up to date alike.
+  OccupancyGrid g = Box(200, 140);
+  FillRect(g, 60, 30, 90, 50, Cell::kOccupied);
+  FillRect(g, 130, 80, 135, 139, Cell::kOccupied);
+  const double clearance_m = 12 * kIn;
+  FieldCache cache(clearance_m);
+  cache.Update(g);
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<int> x(1, 198), y(1, 138);
+  const std::vector<Vec2> dirs = RayDirections(90);
+  for (int round = 0; round < 6; ++round) {
+    if (round > 0) {
+      const int cx = x(rng), cy = y(rng);
+      FillRect(g, cx, cy, cx + 12, cy + 2, Cell::kOccupied);  // a new wall
+      cache.Update(g);
+      ASSERT_TRUE(cache.field().last_change_local()) << "round " << round;
+    }
+    const VisibilityField& near = cache.field();
+    const VisibilityField full(g);
+    for (int iy = 0; iy < g.height(); ++iy) {
+      for (int ix = 0; ix < g.width(); ++ix) {
+        for (const double c : {3 * kIn, 6 * kIn, clearance_m}) {
+          ASSERT_EQ(near.HasClearance(ix, iy, c), full.HasClearance(ix, iy, c))
+              << "round " << round << " cell " << ix << "," << iy;
+        }
+      }
+    }
+    for (int k = 0; k < 20; ++k) {
+      const Vec2 p = g.CellCenter(x(rng), y(rng));
+      for (const Vec2& d : dirs) {
+        ASSERT_NEAR(near.CastRay(p, d, 5.0), pe::CastRay(g, p, d, 5.0), 1e-9) << "round " << round;
+      }
+    }
+    // The scoring field is the full one, up to date.
+    EXPECT_NEAR(cache.Scoring(g).Score(In(20, 20), 180, 5.0), full.Score(In(20, 20), 180, 5.0),
+                1e-9);
+  }
 }
 
 }  // namespace
