@@ -87,15 +87,14 @@ struct CellWalk {
 
   // Into the next cell; t becomes the parameter where the ray enters it.
   void Step() {
-    if (t_max_x < t_max_y) {
-      t = t_max_x;
-      t_max_x += inv_x;
-      ix += step_x;
-    } else {
-      t = t_max_y;
-      t_max_y += inv_y;
-      iy += step_y;
-    }
+    // Branch-free: which boundary comes next is a coin toss along a diagonal ray, and a
+    // mispredicted branch per cell cost more than the selects.
+    const bool along_x = t_max_x < t_max_y;
+    t = along_x ? t_max_x : t_max_y;
+    t_max_x += along_x ? inv_x : 0.0;
+    t_max_y += along_x ? 0.0 : inv_y;
+    ix += along_x ? step_x : 0;
+    iy += along_x ? 0 : step_y;
   }
 
   static constexpr double kNever = 1e300;
