@@ -534,5 +534,22 @@ TEST(VisibilityTest, NearFieldAnswersClearanceAndRaysAsTheFullFieldDoes) {
   }
 }
 
+TEST(VisibilityTest, ATightStartReusesItsFillOnlyFromTheSameCell) {
+  // A robot against a wall stands in a cell without passage clearance: its fill starts from the
+  // passable cells around it, so it holds for that cell only.
+  OccupancyGrid g = Box(120, 80);
+  const SeedSettings s;
+  FieldCache fields(FieldCache::NearClearanceFor(s));
+  fields.Update(g);
+  CandidateCache cache;
+  const Vec2 tight = In(3.5, 40.5);  // 3 in from the left wall, passage clearance is 6 in
+  ASSERT_FALSE(fields.field().HasClearance(3, 40, s.passage_clearance_m));
+  EXPECT_FALSE(cache.Update(fields.field(), tight, s).empty());
+  cache.Update(fields.field(), tight + In(0.3, 0.3), s);  // the same cell
+  EXPECT_EQ(cache.recomputed(), 1);
+  cache.Update(fields.field(), In(3.5, 50.5), s);  // another tight cell
+  EXPECT_EQ(cache.recomputed(), 2);
+}
+
 }  // namespace
 }  // namespace pe::behaviour
