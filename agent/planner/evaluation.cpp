@@ -4,6 +4,7 @@
 #include <bit>
 #include <cassert>
 #include <cmath>
+#include <limits>
 
 namespace pe::planner {
 
@@ -87,6 +88,10 @@ std::uint64_t Mix(std::uint64_t h, double v) {
 }  // namespace
 
 FootprintChecker::Hits Evaluator::SegmentCollisions(const Vec2& a, const Vec2& b) {
+  return SegmentCollisionsBelow(a, b, std::numeric_limits<long>::max());
+}
+
+FootprintChecker::Hits Evaluator::SegmentCollisionsBelow(const Vec2& a, const Vec2& b, long bound) {
   const std::uint64_t h = Mix(Mix(Mix(Mix(1, a.x()), a.y()), b.x()), b.y());
   SegmentEntry& e = segments_[h >> (64 - kCacheBits)];
   const std::uint64_t v = map_->version();
@@ -104,8 +109,9 @@ FootprintChecker::Hits Evaluator::SegmentCollisions(const Vec2& a, const Vec2& b
     }
   }
   ++counters_.segment_checks;
-  e = {a.x(), a.y(), b.x(), b.y(), v, checker_->SegmentCollisions(a, b)};
-  return e.hits;
+  const FootprintChecker::Hits hits = checker_->SegmentCollisionsBelow(a, b, bound);
+  if (FootprintChecker::Score(hits) < bound) e = {a.x(), a.y(), b.x(), b.y(), v, hits};
+  return hits;
 }
 
 bool Evaluator::TurnFree(const Vec2& p, double h_in, double h_out) {

@@ -104,6 +104,8 @@ class Evaluator {
   // The footprint checks, through the same caches (operators use these, so that the child's
   // evaluation finds the segments they looked at already done).
   FootprintChecker::Hits SegmentCollisions(const Vec2& a, const Vec2& b);
+  // FootprintChecker::SegmentCollisionsBelow through the cache (a walk cut short is not kept).
+  FootprintChecker::Hits SegmentCollisionsBelow(const Vec2& a, const Vec2& b, long bound);
   bool SegmentFree(const Vec2& a, const Vec2& b) { return SegmentCollisions(a, b).runs == 0; }
 
  private:

@@ -60,6 +60,20 @@ FootprintChecker::Hits FootprintChecker::SegmentCollisions(const Vec2& a, const 
   return hits;
 }
 
+FootprintChecker::Hits FootprintChecker::SegmentCollisionsBelow(const Vec2& a, const Vec2& b,
+                                                                long bound) const {
+  Hits hits;
+  bool inside = false;
+  Traverse(*map_, a, b, [&](int ix, int iy) {
+    const bool blocked = map_->BandBlocked(ix, iy);
+    hits.runs += blocked && !inside;
+    hits.cells += blocked;
+    inside = blocked;
+    return blocked && Score(hits) >= bound;
+  });
+  return hits;
+}
+
 std::optional<Vec2> FootprintChecker::FirstBlocked(const Vec2& a, const Vec2& b) const {
   std::optional<Vec2> hit;
   Traverse(*map_, a, b, [&](int ix, int iy) {

@@ -49,6 +49,11 @@ class FootprintChecker {
     int cells = 0;
   };
   Hits SegmentCollisions(const Vec2& a, const Vec2& b) const;
+  // Collisions ranked: fewer runs first, then fewer cells.
+  static long Score(const Hits& h) { return static_cast<long>(h.runs) * 100000 + h.cells; }
+  // SegmentCollisions, but the walk stops once Score reaches `bound` (a candidate that cannot win
+  // anyway): the hits counted so far, whose Score is then >= bound. Below the bound, exact.
+  Hits SegmentCollisionsBelow(const Vec2& a, const Vec2& b, long bound) const;
   // Centre of the first band-blocked cell met going from a to b, if any.
   std::optional<Vec2> FirstBlocked(const Vec2& a, const Vec2& b) const;
   // True when the robot at p can turn from heading h_in to h_out (shorter way round).

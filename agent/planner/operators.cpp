@@ -16,6 +16,12 @@ FootprintChecker::Hits OperatorContext::SegmentCollisions(const Vec2& a, const V
   return evaluator ? evaluator->SegmentCollisions(a, b) : checker->SegmentCollisions(a, b);
 }
 
+FootprintChecker::Hits OperatorContext::SegmentCollisionsBelow(const Vec2& a, const Vec2& b,
+                                                               long bound) const {
+  return evaluator ? evaluator->SegmentCollisionsBelow(a, b, bound)
+                   : checker->SegmentCollisionsBelow(a, b, bound);
+}
+
 const char* OpName(Op op) {
   switch (op) {
     case Op::kInsert:
@@ -144,7 +150,7 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
                                             ? Sum(ctx.SegmentCollisions(from, path.knots[moved]),
                                                   ctx.SegmentCollisions(path.knots[moved], to))
                                             : ctx.SegmentCollisions(a, b);
-  long best_score = static_cast<long>(before.runs) * 100000 + before.cells;
+  long best_score = FootprintChecker::Score(before);
   Vec2 best_q = Vec2::Zero();
   Vec2 best_dir = Vec2::Zero();
   double best_dist = -1.0;
@@ -157,13 +163,14 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
       const Vec2 q = anchor + dist * sides[k];
       if (q != ctx.Clamp(q)) break;
       if (ctx.map->ClearanceLowerBound(q) < need) continue;
-      const FootprintChecker::Hits h1 = ctx.SegmentCollisions(from, q);
-      const long score1 = static_cast<long>(h1.runs) * 100000 + h1.cells;
+      // A candidate that cannot beat the best is given up part way (its walks stop there).
+      const FootprintChecker::Hits h1 = ctx.SegmentCollisionsBelow(from, q, best_score);
+      const long score1 = FootprintChecker::Score(h1);
       if (score1 >= best_score && !(progressive && h1.runs == 0 && fallback_dist < 0)) {
         continue;  // cannot win
       }
-      const FootprintChecker::Hits h2 = ctx.SegmentCollisions(q, to);
-      const long score = static_cast<long>(h1.runs + h2.runs) * 100000 + h1.cells + h2.cells;
+      const FootprintChecker::Hits h2 = ctx.SegmentCollisionsBelow(q, to, best_score - score1);
+      const long score = score1 + FootprintChecker::Score(h2);
       if (score < best_score) {
         best_score = score;
         best_q = q;

@@ -44,6 +44,7 @@ struct OperatorContext {
 
   bool SegmentFree(const Vec2& a, const Vec2& b) const;
   FootprintChecker::Hits SegmentCollisions(const Vec2& a, const Vec2& b) const;
+  FootprintChecker::Hits SegmentCollisionsBelow(const Vec2& a, const Vec2& b, long bound) const;
 
   Vec2 Clamp(const Vec2& p) const { return p.cwiseMax(lo).cwiseMin(hi); }
 };

@@ -107,5 +107,32 @@ TEST(Footprint, TurningNearACornerDependsOnTheSweep) {
   EXPECT_FALSE(f.checker.TurnFree(p, 0.0, 0.0));                 // standing facing it
 }
 
+TEST(Footprint, ABoundedSegmentCheckIsExactBelowItsBound) {
+  // A repair candidate that cannot beat the best is given up part way: below the bound the
+  // answer must be the full one, at or above it only known to be at least the bound.
+  ObstacleFieldSpec spec;
+  spec.width = spec.height = 200;
+  spec.rectangles = 8;
+  Fixture f(MakeObstacleField(spec, 4));
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> coord(0.0, 200 * kRes);
+  int cut = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 a(coord(rng), coord(rng)), b(coord(rng), coord(rng));
+    const FootprintChecker::Hits full = f.checker.SegmentCollisions(a, b);
+    const long bound = std::uniform_int_distribution<long>(0, 300000)(rng);
+    const FootprintChecker::Hits part = f.checker.SegmentCollisionsBelow(a, b, bound);
+    if (FootprintChecker::Score(full) < bound) {
+      ASSERT_EQ(part.runs, full.runs) << k;
+      ASSERT_EQ(part.cells, full.cells) << k;
+    } else {
+      ASSERT_GE(FootprintChecker::Score(part), bound) << k;
+      ASSERT_LE(FootprintChecker::Score(part), FootprintChecker::Score(full)) << k;
+      cut += FootprintChecker::Score(part) < FootprintChecker::Score(full);
+    }
+  }
+  EXPECT_GT(cut, 100);  // the walks were cut short
+}
+
 }  // namespace
 }  // namespace pe::planner
