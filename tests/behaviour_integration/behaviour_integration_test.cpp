@@ -170,12 +170,9 @@ void ExpectCapturesScriptedEvader(const std::string& policy) {
   EXPECT_EQ(wins, kSeeds);
 }
 
-// UNMET REQUIREMENT (issue 4): the pursuer captures the scripted line evader within 60 s in 15 of
-// 20 seeds, not 20. The line evader wedges itself into the far top-right corner, out of the
-// scanner's range from the middle of the open map, and max-visibility exploration (even with the
-// unknown-area term) prefers the open middle. Disabled so that CI stays green; run it with
-// --gtest_also_run_disabled_tests. The circle evader is caught in 20 of 20.
-TEST(BehaviourIntegration, DISABLED_PursuerCapturesLineEvaderWithin60SecondsForEverySeed) {
+// The line evader drives straight legs and bounces off walls (agent/policies/policy.hpp); before it
+// bounced, Algorithm 2 froze it in the first corner it met, out of the scanner's range.
+TEST(BehaviourIntegration, PursuerCapturesLineEvaderWithin60SecondsForEverySeed) {
   ExpectCapturesScriptedEvader("line");
 }
 
