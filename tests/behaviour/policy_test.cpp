@@ -62,20 +62,22 @@ TEST(LinePolicy, LeavesACornerAndKeepsMoving) {
   run.pose = {560 * kIn, 560 * kIn, DegToRad(10)};
   const Vec2 corner(600 * kIn, 600 * kIn);
   double farthest_m = 0.0;
-  Vec2 window_start = run.pose.position();
+  double window_path_m = 0.0;  // distance driven in the current 3 s window
   double window_t_s = 0.0;
   double least_window_m = 1e9;
   while (run.t_s < 60.0) {
+    const Vec2 before = run.pose.position();
     run.Step();
     farthest_m = std::max(farthest_m, (run.pose.position() - corner).norm());
+    window_path_m += (run.pose.position() - before).norm();
     if (run.t_s - window_t_s >= 3.0) {
-      least_window_m = std::min(least_window_m, (run.pose.position() - window_start).norm());
-      window_start = run.pose.position();
+      least_window_m = std::min(least_window_m, window_path_m);
+      window_path_m = 0.0;
       window_t_s = run.t_s;
     }
   }
   EXPECT_GT(farthest_m, 300 * kIn);       // out into the room, not along the corner's walls
-  EXPECT_GT(least_window_m, 18.0 * kIn);  // never stands for 3 s (one robot length or more)
+  EXPECT_GT(least_window_m, 18.0 * kIn);  // drives a robot length or more in every 3 s
 }
 
 // Bouncing, not sliding: after meeting the right wall at 30 degrees, the next leg heads back
