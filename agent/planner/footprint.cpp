@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace pe::planner {
 
@@ -48,16 +49,7 @@ void Traverse(const ClearanceMap& map, const Vec2& a, const Vec2& b, Visit&& vis
 }  // namespace
 
 FootprintChecker::Hits FootprintChecker::SegmentCollisions(const Vec2& a, const Vec2& b) const {
-  Hits hits;
-  bool inside = false;
-  Traverse(*map_, a, b, [&](int ix, int iy) {
-    const bool blocked = map_->BandBlocked(ix, iy);
-    hits.runs += blocked && !inside;
-    hits.cells += blocked;
-    inside = blocked;
-    return false;
-  });
-  return hits;
+  return SegmentCollisionsBelow(a, b, std::numeric_limits<long>::max());
 }
 
 FootprintChecker::Hits FootprintChecker::SegmentCollisionsBelow(const Vec2& a, const Vec2& b,
