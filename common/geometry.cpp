@@ -124,7 +124,7 @@ std::optional<double> RayTriangleDistance(const Vec2& origin, const Vec2& dir, c
     const double denom = Cross(dir, e);
     if (std::abs(denom) < 1e-15) continue;  // parallel: the other edges report the hit
     const Vec2 w = p - origin;
-    const double t = Cross(w, e) / denom;  // along the ray
+    const double t = Cross(w, e) / denom;    // along the ray
     const double u = Cross(w, dir) / denom;  // along the edge
     if (t >= 0.0 && t <= max_range && u >= 0.0 && u <= 1.0 && (!best || t < *best)) best = t;
   }

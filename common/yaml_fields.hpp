@@ -10,7 +10,8 @@
 
 namespace pe {
 
-// A YAML mapping together with where it came from, for error messages ("arena.yaml: robots[0].x_m").
+// A YAML mapping together with where it came from, for error messages ("arena.yaml:
+// robots[0].x_m").
 class YamlView {
  public:
   YamlView(YAML::Node node, std::string file, std::string path = "")

@@ -24,7 +24,7 @@ TEST(Grid, RayStopsAtFirstOccupiedCell) {
   OccupancyGrid g(20, 20, 0.1, Vec2(0, 0), Cell::kFree);
   g.Set(10, 5, Cell::kOccupied);
   EXPECT_NEAR(CastRay(g, {0.05, 0.55}, {1, 0}, 5.0), 0.95, 1e-9);
-  EXPECT_NEAR(CastRay(g, {0.05, 0.55}, {0, 1}, 1.0), 1.0, 1e-9);   // max range
+  EXPECT_NEAR(CastRay(g, {0.05, 0.55}, {0, 1}, 1.0), 1.0, 1e-9);    // max range
   EXPECT_NEAR(CastRay(g, {0.05, 0.55}, {-1, 0}, 5.0), 0.05, 1e-9);  // the border
 }
 
