@@ -16,15 +16,8 @@ void ModeClock::Update(double now_s, int mode) {
 FieldCache::FieldCache(double near_clearance_m) : near_(VisibilityField::Near(near_clearance_m)) {}
 
 bool FieldCache::Update(const OccupancyGrid& belief) {
-  if (built_ && near_.Update(belief)) {
-    // Cheaper to derive a rebuilt near field from a fresh full one than to transform twice.
-    if (!near_.last_change_local()) {
-      full_.Build(belief);
-      near_.BuildFrom(full_);
-    }
-    return true;
-  }
-  if (built_) return false;
+  if (built_) return near_.Update(belief);  // the full field catches up in Scoring
+  // The first belief: one distance transform for both fields.
   full_.Build(belief);
   near_.BuildFrom(full_);
   built_ = true;
@@ -41,16 +34,22 @@ const SeedCandidates& CandidateCache::Update(const VisibilityField& field, const
                                              const SeedSettings& settings) {
   const CellIndex c = field.CellOf(start);
   // A fill from a passable cell is that cell's component: the same from anywhere inside it.
-  if (cands_ && field_ == &field && !from_own_cell_ && generation_ == field.generation() &&
-      c.x == start_cell_.x && c.y == start_cell_.y) {
+  const bool same_field = cands_ && field_ == &field;
+  const bool unchanged =
+      same_field && generation_ == field.generation() && fingerprint_ == field.fingerprint();
+  if (unchanged && !from_own_cell_ && c.x == start_cell_.x && c.y == start_cell_.y) {
     return *cands_;  // a tight start from the same cell on the same map
   }
-  if (cands_ && field_ == &field && from_own_cell_) {
-    if (generation_ == field.generation() && reach_->Reachable(c.x, c.y)) return *cands_;
-    if (generation_ + 1 == field.generation() && field.last_change_local() &&
-        reach_->Shrink(field, settings.passage_clearance_m) && reach_->Reachable(c.x, c.y)) {
+  if (same_field && from_own_cell_) {
+    if (unchanged && reach_->Reachable(c.x, c.y)) return *cands_;
+    const bool one_local_change = generation_ + 1 == field.generation() &&
+                                  field.last_change_local() &&
+                                  field.previous_fingerprint() == fingerprint_;
+    if (one_local_change && reach_->Shrink(field, settings.passage_clearance_m) &&
+        reach_->Reachable(c.x, c.y)) {
       cands_->Shrink(field, *reach_, settings.seed_clearance_m);
       generation_ = field.generation();
+      fingerprint_ = field.fingerprint();
       ++shrunk_;
       return *cands_;
     }
@@ -59,6 +58,7 @@ const SeedCandidates& CandidateCache::Update(const VisibilityField& field, const
   cands_.emplace(field, *reach_, settings.seed_clearance_m);
   field_ = &field;
   generation_ = field.generation();
+  fingerprint_ = field.fingerprint();
   start_cell_ = c;
   // The fill only takes passable cells, so the start cell is in it exactly when it was passable.
   from_own_cell_ = reach_->Reachable(c.x, c.y);

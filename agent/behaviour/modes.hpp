@@ -99,7 +99,10 @@ class CandidateCache {
   std::optional<ReachableSet> reach_;
   std::optional<SeedCandidates> cands_;
   const VisibilityField* field_ = nullptr;
-  std::uint64_t generation_ = 0;  // the field's generation the candidates are for
+  // The field's generation and fingerprint the candidates are for (the generation orders the
+  // changes; the fingerprint makes sure a field assigned from another map is not taken for it).
+  std::uint64_t generation_ = 0;
+  std::uint64_t fingerprint_ = 0;
   CellIndex start_cell_{-1, -1};  // where the robot was (a tight start fills from around it)
   bool from_own_cell_ = false;    // the fill started at the robot's own cell (not a tight start)
   int recomputed_ = 0;

@@ -229,6 +229,7 @@ bool VisibilityField::AddBlockedWithin(std::span<const CellIndex> cells, std::si
     int ox, oy;  // padded obstacle cell
   };
   const int pw = width_ + 2;
+  const std::uint64_t fingerprint_before = fingerprint_;
   std::vector<Item> queue;
   queue.reserve(cells.size() * 16);
   for (const CellIndex& c : cells) {
@@ -265,6 +266,7 @@ bool VisibilityField::AddBlockedWithin(std::span<const CellIndex> cells, std::si
   lowered_.resize(queue.size());
   for (std::size_t k = 0; k < queue.size(); ++k) lowered_[k] = {queue[k].x - 1, queue[k].y - 1};
   last_change_local_ = true;
+  previous_fingerprint_ = fingerprint_before;
   return true;
 }
 

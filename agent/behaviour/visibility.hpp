@@ -93,6 +93,8 @@ class VisibilityField {
   // cell whose distance it lowered (belief coordinates, with repeats), so that what was derived
   // from the previous generation can be brought up to date instead of redone.
   bool last_change_local() const { return last_change_local_; }
+  // The fingerprint before the last local change: what it was applied to.
+  std::uint64_t previous_fingerprint() const { return previous_fingerprint_; }
   std::span<const CellIndex> lowered() const { return lowered_; }
 
   // Same result as pe::CastRay on the grid it was built from (to floating-point rounding): the
@@ -166,10 +168,11 @@ class VisibilityField {
   std::vector<std::uint8_t> step_;  // padded; safe ray-marching step codes (see visibility.cpp)
   // Near fields: distances are clamped at the cap this clearance needs [m]; 0: the full cap.
   double near_clearance_m_ = 0.0;
-  float cap_cells_ = 0.0f;  // set by Build
+  float cap_cells_ = 0.0f;  // set by Build and BuildFrom
   std::uint64_t fingerprint_ = 0;
   std::uint64_t generation_ = 0;
   bool last_change_local_ = false;
+  std::uint64_t previous_fingerprint_ = 0;
   std::vector<CellIndex> lowered_;
 };
 

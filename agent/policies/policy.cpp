@@ -118,8 +118,10 @@ BehaviourDecision PolicyBehaviour::Line(const BehaviourInput& in) {
         turn_to_rad_ = std::atan2(out.y(), out.x());
       } else if (blocked) {
         // Stopped by something the belief does not show in front: away from what it does show,
-        // else back.
-        turn_to_rad_ = n ? std::atan2(n->y(), n->x()) : WrapAngle(in.pose.theta + kPi);
+        // else (nothing shown, or already facing away from it) back.
+        const double back = WrapAngle(in.pose.theta + kPi);
+        const double away = n ? std::atan2(n->y(), n->x()) : back;
+        turn_to_rad_ = std::abs(WrapAngle(away - in.pose.theta)) > kTurnDoneRad ? away : back;
       } else {
         start_leg();  // turned while already heading away from every obstacle: carry on
       }

@@ -551,5 +551,26 @@ TEST(VisibilityTest, ATightStartReusesItsFillOnlyFromTheSameCell) {
   EXPECT_EQ(cache.recomputed(), 2);
 }
 
+TEST(VisibilityTest, AFieldAssignedFromAnotherMapIsNotTakenForTheCachedOne) {
+  // The cache keys on the field's content, not only on its change count: two fields built once
+  // each have the same count.
+  const OccupancyGrid open = Box(120, 80);
+  OccupancyGrid split = open;
+  FillRect(split, 60, 1, 61, 78, Cell::kOccupied);
+  const SeedSettings s;
+  VisibilityField field(open);
+  CandidateCache cache;
+  EXPECT_TRUE(cache.Update(field, In(20, 40), s).Contains(In(100, 40)));
+  field = VisibilityField(split);
+  EXPECT_FALSE(cache.Update(field, In(20, 40), s).Contains(In(100, 40)));
+  // And a local change applied to another map's field is not shrunk into the cached sets.
+  VisibilityField other(open);
+  cache.Update(other, In(20, 40), s);
+  other = VisibilityField(split);
+  const std::vector<CellIndex> wall{{30, 10}, {30, 11}};
+  other.AddBlocked(wall);
+  EXPECT_FALSE(cache.Update(other, In(20, 40), s).Contains(In(100, 40)));
+}
+
 }  // namespace
 }  // namespace pe::behaviour
