@@ -153,12 +153,14 @@ void VisibilityField::BuildFrom(const VisibilityField& full) {
 }
 
 void VisibilityField::SetCap() {
-  // ClearanceM needs the centre distance up to clearance / res + sqrt(2) / 2; a cell more keeps
-  // the comparison exact, and 16 cells keep the rays' steps from getting short.
+  // ClearanceM needs the centre distance up to clearance / res + sqrt(2) / 2. A cell more keeps
+  // the comparison exact, and sqrt(2) more keeps it out of the band below the cap where a capped
+  // brushfire (which does not pass offers through capped cells) may differ from a full one; 16
+  // cells keep the rays' steps from getting short.
   cap_cells_ =
       near_clearance_m_ > 0.0
           ? std::min(kDistCapCells, static_cast<float>(std::max(
-                                        16.0, near_clearance_m_ / res_m_ + 0.5 * kSqrt2 + 1.0)))
+                                        16.0, near_clearance_m_ / res_m_ + 1.5 * kSqrt2 + 1.0)))
           : kDistCapCells;
 }
 
