@@ -97,35 +97,6 @@ struct CellWalk {
     iy += along_x ? 0 : step_y;
   }
 
-  // Steps out of the box [x0, x1] x [y0, y1], which holds the current cell, without visiting the
-  // cells in between: a skip over a box known to hold nothing of interest. It does Step's
-  // arithmetic (the same sums, the same tie rule), so the walk goes on exactly as Step's would.
-  void LeaveBox(int x0, int x1, int y0, int y1) {
-    const int kx = step_x > 0 ? x1 + 1 - ix : ix - x0 + 1;  // x boundaries to cross to leave
-    const int ky = step_y > 0 ? y1 + 1 - iy : iy - y0 + 1;
-    double tx = t_max_x;
-    for (int k = 1; k < kx && inv_x != kNever; ++k) tx += inv_x;
-    double ty = t_max_y;
-    for (int k = 1; k < ky && inv_y != kNever; ++k) ty += inv_y;
-    if (tx < ty) {  // leaves across an x boundary; Step takes y first on a tie
-      while (t_max_y <= tx) {
-        t_max_y += inv_y;
-        iy += step_y;
-      }
-      ix += step_x * kx;
-      t = tx;
-      t_max_x = tx + inv_x;
-    } else {
-      while (t_max_x < ty) {
-        t_max_x += inv_x;
-        ix += step_x;
-      }
-      iy += step_y * ky;
-      t = ty;
-      t_max_y = ty + inv_y;
-    }
-  }
-
   static constexpr double kNever = 1e300;
   int ix, iy;
   int step_x, step_y;

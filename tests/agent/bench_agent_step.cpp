@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include "agent/firmware.hpp"
+#include "agent/tasks/mapping_task.hpp"
 #include "test_world.hpp"
 
 namespace {
@@ -44,6 +45,31 @@ void BM_AgentStep(benchmark::State& st, Role role) {
 
 BENCHMARK_CAPTURE(BM_AgentStep, evader, Role::kEvader)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_AgentStep, pursuer, Role::kPursuer)->Unit(benchmark::kMicrosecond);
+
+// The mapping task's vision rays (180 per frame) into a belief that a drive along a path has
+// already filled in, as late in an episode.
+void BM_IntegrateRays(benchmark::State& st) {
+  AgentConfig c = fake::TestConfig(Role::kPursuer, "pursuer");
+  fake::TestWorld w = fake::EmptyWorld(c);
+  for (int i = 0; i < 12; ++i) {
+    const double x = 60 + 40 * i;
+    fake::FillBox(w.grid, {x * kIn, (100 + 30 * (i % 4)) * kIn},
+                  {(x + 20) * kIn, (400 - 20 * (i % 3)) * kIn});
+  }
+  std::vector<SensorFrame> frames;
+  for (int i = 0; i < 200; ++i) {
+    frames.push_back(fake::MakeFrame(c, w, {(40 + 2.5 * i) * kIn, (40 + 2.0 * i) * kIn, 0.6}, i));
+  }
+  OccupancyGrid belief(600, 600, kIn, Vec2::Zero());
+  for (const SensorFrame& f : frames) IntegrateRays(f, belief);
+  std::size_t k = 0;
+  for (auto _ : st) {
+    IntegrateRays(frames[k++ % frames.size()], belief);
+    benchmark::ClobberMemory();
+  }
+  st.counters["rays"] = c.vision.rays;
+}
+BENCHMARK(BM_IntegrateRays)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

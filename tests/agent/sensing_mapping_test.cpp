@@ -1,7 +1,5 @@
 #include <gtest/gtest.h>
 
-#include <random>
-
 #include "agent/tasks/mapping_task.hpp"
 #include "agent/tasks/sensing_task.hpp"
 #include "test_world.hpp"
@@ -115,50 +113,6 @@ TEST(Mapping, AFullScanOfAWallMarksTheWall) {
   }
   EXPECT_EQ(belief.At(150, 300), Cell::kFree);
   EXPECT_EQ(belief.At(250, 300), Cell::kUnknown);  // hidden behind the wall
-}
-
-TEST(Mapping, LeapingKnownBlocksMarksTheSameCells) {
-  // The mapping task's rays leap over blocks with nothing unknown left; a robot driving about a
-  // cluttered world must end up with the same belief, cell for cell, as walking every cell.
-  AgentConfig c = fake::TestConfig(Role::kPursuer, "pursuer");
-  fake::TestWorld w = fake::EmptyWorld(c);
-  fake::FillBox(w.grid, {200 * kIn, 0}, {209 * kIn, 420 * kIn});
-  fake::FillBox(w.grid, {350 * kIn, 150 * kIn}, {420 * kIn, 190 * kIn});
-  fake::FillBox(w.grid, {100 * kIn, 480 * kIn}, {480 * kIn, 483 * kIn});
-  // A wall two cells thin, seen from both sides: its blocks become wholly known, and rays end in
-  // them.
-  fake::FillBox(w.grid, {250 * kIn, 300.2 * kIn}, {560 * kIn, 301.8 * kIn});
-  OccupancyGrid walked(600, 600, kIn, Vec2::Zero());
-  OccupancyGrid leapt = walked;
-  UnknownBlocks unknown;
-  unknown.Reset(leapt);
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> x(20 * kIn, 580 * kIn), th(-kPi, kPi);
-  std::vector<CellIndex> walked_new, leapt_new;
-  int leaps_possible = 0;
-  for (int k = 0; k < 120; ++k) {
-    const Pose2 pose{x(rng), x(rng), th(rng)};
-    if (w.grid.IsOccupied(w.grid.WorldToCell(pose.position()).x,
-                          w.grid.WorldToCell(pose.position()).y)) {
-      continue;
-    }
-    const SensorFrame f = fake::MakeFrame(c, w, pose, k);
-    IntegrateRays(f, walked, &walked_new);
-    IntegrateRays(f, leapt, &leapt_new, &unknown);
-    ASSERT_EQ(walked.cells(), leapt.cells()) << "frame " << k;
-    ASSERT_EQ(walked_new.size(), leapt_new.size()) << "frame " << k;
-  }
-  for (int by = 0; by < 75; ++by) {
-    for (int bx = 0; bx < 75; ++bx) leaps_possible += unknown.AllKnown(bx, by);
-  }
-  EXPECT_GT(leaps_possible, 1000);  // most of the world is known by now: the leaps were taken
-  UnknownBlocks fresh;
-  fresh.Reset(leapt);
-  for (int by = 0; by < 75; ++by) {
-    for (int bx = 0; bx < 75; ++bx) {
-      ASSERT_EQ(unknown.AllKnown(bx, by), fresh.AllKnown(bx, by)) << bx << "," << by;
-    }
-  }
 }
 
 }  // namespace

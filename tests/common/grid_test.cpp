@@ -2,9 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <random>
-
 namespace pe {
 namespace {
 
@@ -52,33 +49,6 @@ TEST(Grid, OnePixelDiagonalWallBlocksTriangles) {
   // A tiny triangle placed exactly on a touching corner still overlaps the wall.
   EXPECT_TRUE(TriangleHitsOccupied(g, TriangleVertices({1.0, 1.0, 0.3}, tiny)));
   EXPECT_FALSE(TriangleHitsOccupied(g, TriangleVertices({1.5, 0.5, 0.3}, tiny)));
-}
-
-TEST(CellWalk, LeavingABoxLandsWhereSteppingDoes) {
-  // Skipping a box must not change the walk after it: the same cell, entry parameter and
-  // boundary crossings as stepping cell by cell, bit for bit, including rays along grid lines.
-  std::mt19937_64 rng(7);
-  std::uniform_real_distribution<double> pos(0.0, 40.0);
-  std::uniform_real_distribution<double> ang(-kPi, kPi);
-  std::uniform_int_distribution<int> quarter(0, 7);
-  for (int trial = 0; trial < 20000; ++trial) {
-    // Every tenth ray runs exactly along an axis or a diagonal; some start on a grid line.
-    const double a = trial % 10 == 0 ? quarter(rng) * 0.25 * kPi : ang(rng);
-    const double gx = trial % 30 == 0 ? std::floor(pos(rng)) : pos(rng);
-    const double gy = pos(rng);
-    CellWalk skip(gx, gy, std::cos(a), std::sin(a));
-    CellWalk step = skip;
-    const int bx0 = (skip.ix >> 3) << 3, by0 = (skip.iy >> 3) << 3;
-    skip.LeaveBox(bx0, bx0 + 7, by0, by0 + 7);
-    while (step.ix >= bx0 && step.ix <= bx0 + 7 && step.iy >= by0 && step.iy <= by0 + 7) {
-      step.Step();
-    }
-    ASSERT_EQ(skip.ix, step.ix) << "trial " << trial;
-    ASSERT_EQ(skip.iy, step.iy) << "trial " << trial;
-    ASSERT_EQ(skip.t, step.t) << "trial " << trial;
-    ASSERT_EQ(skip.t_max_x, step.t_max_x) << "trial " << trial;
-    ASSERT_EQ(skip.t_max_y, step.t_max_y) << "trial " << trial;
-  }
 }
 
 }  // namespace
