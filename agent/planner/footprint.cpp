@@ -76,6 +76,18 @@ std::optional<Vec2> FootprintChecker::FirstBlocked(const Vec2& a, const Vec2& b)
   return hit;
 }
 
+double FootprintChecker::FreeRun(const Vec2& a, const Vec2& dir, double max_m) const {
+  const double res = map_->resolution_m();
+  CellWalk w((a.x() - map_->origin().x()) / res, (a.y() - map_->origin().y()) / res, dir.x(),
+             dir.y());
+  const double max_t = max_m / res;
+  while (w.t <= max_t) {
+    if (map_->BandBlocked(w.ix, w.iy)) return w.t * res;
+    w.Step();
+  }
+  return max_m;
+}
+
 bool FootprintChecker::TurnFree(const Vec2& p, double h_in_rad, double h_out_rad) const {
   const double c = map_->ClearanceLowerBound(p);
   if (c >= radii_.outer_m) return true;

@@ -56,6 +56,9 @@ class FootprintChecker {
   Hits SegmentCollisionsBelow(const Vec2& a, const Vec2& b, long bound) const;
   // Centre of the first band-blocked cell met going from a to b, if any.
   std::optional<Vec2> FirstBlocked(const Vec2& a, const Vec2& b) const;
+  // How far the robot can drive from a along the unit vector dir before its centre line meets a
+  // band-blocked cell (where that cell begins), up to max_m; 0 when a's own cell is blocked.
+  double FreeRun(const Vec2& a, const Vec2& dir, double max_m) const;
   // True when the robot at p can turn from heading h_in to h_out (shorter way round).
   bool TurnFree(const Vec2& p, double h_in_rad, double h_out_rad) const;
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "agent/planner/evaluation.hpp"
@@ -46,6 +47,8 @@ const char* OpName(Op op) {
       return "tighten";
     case Op::kFlip:
       return "flip";
+    case Op::kWalk:
+      return "walk";
   }
   return "?";
 }
@@ -53,6 +56,8 @@ const char* OpName(Op op) {
 namespace {
 
 constexpr int kRepairPasses = 3;
+// Threading a passage looks this many turning radii either side of it for room to turn.
+constexpr double kThreadReach = 8.0;
 
 int UniformInt(std::mt19937_64& rng, int lo, int hi) {
   return std::uniform_int_distribution<int>(lo, hi)(rng);
@@ -62,18 +67,25 @@ double Gauss(std::mt19937_64& rng, double sigma) {
   return std::normal_distribution<double>(0.0, sigma)(rng);
 }
 
-// Distance from `from` along `dir` (starting at start_m) to the first point whose clearance
-// allows a knot (a free turn disc), or a negative value when there is none within the map.
-double MarchToClear(const OperatorContext& ctx, const Vec2& from, const Vec2& dir, double start_m) {
+// Distance from `from` along `dir` (starting at start_m, in steps of a cell) to the first point
+// whose clearance allows a knot (a free turn disc), or a negative value when there is none within
+// the map (or within max_m).
+double MarchToClear(const OperatorContext& ctx, const Vec2& from, const Vec2& dir, double start_m,
+                    double max_m = std::numeric_limits<double>::infinity()) {
   const double step = ctx.map->resolution_m();
   const double need = ctx.checker->radii().outer_m;
-  const double max_m = (ctx.hi - ctx.lo).norm();
-  for (double d = start_m; d <= max_m; d += step) {
+  const double end_m = std::min(max_m, (ctx.hi - ctx.lo).norm());
+  for (long i = 0;;) {
+    const double d = start_m + static_cast<double>(i) * step;
+    if (d > end_m) return -1.0;
     const Vec2 q = from + d * dir;
     if (q != ctx.Clamp(q)) return -1.0;
-    if (ctx.map->ClearanceLowerBound(q) >= need) return d;
+    const double c = ctx.map->ClearanceLowerBound(q);
+    if (c >= need) return d;
+    // Clearance grows by at most a step per step (plus the bound's slack of up to 1.5 cells
+    // across two cells), so the steps in between cannot qualify.
+    i += std::max(1L, static_cast<long>((need - c) / step - 1.5));
   }
-  return -1.0;
 }
 
 // Index of the interior knot closest to q, if one lies within tol_m.
@@ -92,6 +104,70 @@ int FindKnot(const Path& path, const Vec2& q, double tol_m) {
 
 FootprintChecker::Hits Sum(const FootprintChecker::Hits& x, const FootprintChecker::Hits& y) {
   return {x.runs + y.runs, x.cells + y.cells};
+}
+
+// Two knots that take the robot straight through a passage narrower than its turning disc beside
+// `hit` (a blocked cell of a->b): scanning sideways from the hit, the first free stretch between
+// band-blocked cells, if it is too narrow for a knot; the line through its middle, near a->b's
+// direction, to the first spots either side where the robot can turn. Returns the score of
+// a -> p1 -> p2 -> b for the best line, or `bound` when no line scores below it.
+long ThreadPassage(const OperatorContext& ctx, const Vec2& a, const Vec2& b, const Vec2& hit,
+                   long bound, Vec2& p1, Vec2& p2, bool score_to_b = true) {
+  const ClearanceMap& map = *ctx.map;
+  const double res = map.resolution_m();
+  const double need = ctx.checker->radii().outer_m;
+  const double scan_m = 0.5 * kThreadReach * need;  // a wider passage has room for a plain knot
+  const Vec2 along = (b - a).normalized();
+  const Vec2 perp(-along.y(), along.x());
+  const auto blocked = [&](const Vec2& p) {
+    const CellIndex c = map.WorldToCell(p);
+    return map.BandBlocked(c.x, c.y);
+  };
+  long best = bound;
+  for (const double side : {1.0, -1.0}) {
+    const Vec2 sd = side * perp;
+    double u = 0.0;
+    while (u <= scan_m && blocked(hit + u * sd)) u += res;
+    const double u0 = u;
+    while (u <= u0 + scan_m && !blocked(hit + u * sd)) u += res;
+    if (u0 > scan_m || u > u0 + scan_m) continue;  // no free stretch, or open ground
+    const Vec2 c = hit + 0.5 * (u0 + u) * sd;
+    if (map.ClearanceLowerBound(c) >= need) continue;
+    // Lines through the middle: along the passage (square to the walls either side, from the
+    // clearance slopes at the stretch's ends), along a->b, and a->b tilted either way.
+    const Vec2 across = map.Gradient(hit + u0 * sd) - map.Gradient(hit + (u - res) * sd);
+    std::array<Vec2, 4> lines;
+    int n_lines = 0;
+    if (across.squaredNorm() > 1e-18) {
+      Vec2 through(-across.y(), across.x());
+      lines[n_lines++] = through.dot(along) < 0 ? -through.normalized() : through.normalized();
+    }
+    constexpr double kTilt = 0.5;  // radians
+    lines[n_lines++] = along;
+    for (const double tilt : {kTilt, -kTilt}) {
+      lines[n_lines++] = Vec2(std::cos(tilt) * along.x() - std::sin(tilt) * along.y(),
+                              std::sin(tilt) * along.x() + std::cos(tilt) * along.y());
+    }
+    for (int li = 0; li < n_lines; ++li) {
+      const Vec2& dir = lines[li];
+      const double ahead = MarchToClear(ctx, c, dir, 0.0, 2.0 * scan_m);
+      if (ahead < 0) continue;
+      const double back = MarchToClear(ctx, c, -dir, 0.0, 2.0 * scan_m);
+      if (back < 0) continue;
+      const Vec2 q1 = ctx.Clamp(c - (back + ctx.settings->repair_step_m) * dir);
+      const Vec2 q2 = ctx.Clamp(c + (ahead + ctx.settings->repair_step_m) * dir);
+      long sc = FootprintChecker::Score(ctx.SegmentCollisionsBelow(q1, q2, best));
+      if (sc >= best) continue;
+      sc += FootprintChecker::Score(ctx.SegmentCollisionsBelow(a, q1, best - sc));
+      if (sc >= best) continue;
+      if (score_to_b) sc += FootprintChecker::Score(ctx.SegmentCollisionsBelow(q2, b, best - sc));
+      if (sc >= best) continue;
+      best = sc;
+      p1 = q1;
+      p2 = q2;
+    }
+  }
+  return best;
 }
 
 bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
@@ -184,6 +260,16 @@ bool RepairSegment(Path& path, int seg, const OperatorContext& ctx) {
         fallback_dir = sides[k];
         fallback_dist = dist;
       }
+    }
+  }
+  // No detour is free: perhaps a passage too narrow to turn in is, threaded by two knots.
+  if (!progressive && best_score > 0 && path.size + 2 <= std::min(s.max_knots, kMaxKnots)) {
+    Vec2 p1 = Vec2::Zero(), p2 = Vec2::Zero();
+    if (ThreadPassage(ctx, a, b, *hit, best_score, p1, p2) < best_score) {
+      InsertAt(path, seg + 1, p1, s.max_knots);
+      InsertAt(path, seg + 2, p2, s.max_knots);
+      m = {};
+      return true;
     }
   }
   if (best_dist < 0 && fallback_dist >= 0) {
@@ -340,6 +426,113 @@ bool FreshPath(Path& path, const OperatorContext& ctx) {
   path.repair = {};
   RepairPasses(path, ctx, kRepairPasses + 1);
   Shortcut(path, ctx);
+  return true;
+}
+
+bool WalkPath(Path& path, const OperatorContext& ctx) {
+  const Vec2 s = path.start(), g = path.goal();
+  const double res = ctx.map->resolution_m();
+  const double need = ctx.checker->radii().outer_m;
+  const double max_m = (ctx.hi - ctx.lo).norm();
+  constexpr int kRays = 8;            // per step
+  constexpr int kRayBudget = 400;     // per walk: its cost is bounded whatever the map
+  constexpr int kThreadsPerStep = 2;  // rays whose obstacle is searched for a narrow passage
+  constexpr int kTrail = 64;          // knots before the shortcut
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::array<Vec2, kTrail> trail;
+  std::array<Vec2, kTrail> dead;  // knots backed out of: dead ends
+  int n = 1, n_dead = 0;
+  trail[0] = s;
+  // How greedy this walk is: the share of its steps that take the spot nearest the goal (the
+  // others take a random one of the rays' spots), so that walks go every way round.
+  const double greed = 0.5 + 0.5 * unit(*ctx.rng);
+  const auto visited = [&](const Vec2& q) {
+    for (int i = 0; i < n; ++i) {
+      if ((trail[i] - q).squaredNorm() < need * need) return true;
+    }
+    for (int i = 0; i < n_dead; ++i) {
+      if ((dead[i] - q).squaredNorm() < need * need) return true;
+    }
+    return false;
+  };
+  int rays = 0;
+  while (!ctx.SegmentFree(trail[n - 1], g)) {
+    if (rays >= kRayBudget || n + 3 > kTrail) return false;
+    // The next knot: of a few rays (most of them aimed roughly at the goal), a spot on new ground
+    // that the robot can reach straight from here and turn at; the one nearest the goal when
+    // greedy, else any.
+    const Vec2 cur = trail[n - 1];
+    const Vec2 to_goal = g - cur;
+    const double aim = std::atan2(to_goal.y(), to_goal.x());
+    double best_d = std::numeric_limits<double>::infinity();
+    Vec2 best_q = cur, best_via = cur;
+    bool via = false;
+    const bool greedy = unit(*ctx.rng) < greed;
+    int threads_left = kThreadsPerStep;
+    for (int k = 0; k < kRays; ++k, ++rays) {
+      const double ang = unit(*ctx.rng) < 0.25 ? std::uniform_real_distribution<double>(-kPi, kPi)(
+                                                     *ctx.rng)
+                                               : aim + Gauss(*ctx.rng, 1.0);
+      const Vec2 dir(std::cos(ang), std::sin(ang));
+      const double run = ctx.checker->FreeRun(cur, dir, max_m) - res;
+      if (threads_left > 0 && run < max_m - 2.0 * res) {
+        --threads_left;
+        // The ray meets an obstacle: a narrow passage beside the hit is threaded.
+        Vec2 p1 = Vec2::Zero(), p2 = Vec2::Zero();
+        const Vec2 hit = cur + (run + 1.5 * res) * dir;
+        if (ThreadPassage(ctx, cur, hit + res * dir, hit, 1, p1, p2, false) < 1 && !visited(p2)) {
+          const double d = greedy ? (g - p2).norm() : unit(*ctx.rng);
+          if (d < best_d) {
+            best_d = d;
+            best_q = p2;
+            best_via = p1;
+            via = true;
+          }
+        }
+      }
+      if (run < 2.0 * res) continue;
+      for (double t = run * std::uniform_real_distribution<double>(0.3, 1.0)(*ctx.rng);
+           t > ctx.settings->min_knot_spacing_m;) {
+        const Vec2 q = cur + t * dir;
+        const double c = q != ctx.Clamp(q) ? 0.0 : ctx.map->ClearanceLowerBound(q);
+        if (c < need) {
+          t -= res * std::max(1.0, std::floor((need - c) / res - 1.5));  // as MarchToClear
+          continue;
+        }
+        if (visited(q)) break;
+        const double d = greedy ? (g - q).norm() : unit(*ctx.rng);
+        if (d < best_d) {
+          best_d = d;
+          best_q = q;
+          via = false;
+        }
+        break;
+      }
+    }
+    if (!std::isfinite(best_d)) {
+      // A dead end: back out of it (depth first) and remember it.
+      if (n == 1) return false;
+      if (n_dead < kTrail) dead[n_dead++] = trail[n - 1];
+      --n;
+      continue;
+    }
+    if (via) trail[n++] = best_via;
+    trail[n++] = best_q;
+  }
+  trail[n++] = g;
+  // Shortcut: drop every knot whose neighbours see each other.
+  for (int i = 0; i + 2 < n;) {
+    if (ctx.SegmentFree(trail[i], trail[i + 2])) {
+      std::copy(trail.begin() + i + 2, trail.begin() + n, trail.begin() + i + 1);
+      --n;
+    } else {
+      ++i;
+    }
+  }
+  if (n > std::min(ctx.settings->max_knots, kMaxKnots)) return false;
+  std::copy(trail.begin(), trail.begin() + n, path.knots.begin());
+  path.size = n;
+  path.repair = {};
   return true;
 }
 

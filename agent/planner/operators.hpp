@@ -28,8 +28,9 @@ enum class Op : int {
   kFresh,
   kTighten,
   kFlip,
+  kWalk,
 };
-inline constexpr int kOpCount = 11;
+inline constexpr int kOpCount = 12;
 const char* OpName(Op op);
 
 struct OperatorContext {
@@ -79,6 +80,11 @@ bool RepairCollision(Path& path, const OperatorContext& ctx);
 // start-goal line), then repairs it as RepairCollision would (several passes) and shortcuts it,
 // so that a path of a new way round arrives nearly as short as its class allows.
 bool FreshPath(Path& path, const OperatorContext& ctx);
+// Diversity that arrives feasible: a random walk from the robot, each step straight to a spot the
+// robot can reach and turn at (of 8 rays, mostly aimed at the goal, the spot nearest the goal),
+// until the goal is in reach; then shortcut. Returns false when the walk gets stuck or runs out of
+// knots (the path is unchanged).
+bool WalkPath(Path& path, const OperatorContext& ctx);
 // Taut string (the optimum is the taut path round the obstacles): moves a random interior knot of a
 // feasible path straight towards the line between its neighbours, as far as its two segments and
 // its turn stay free (half the way, else 1/4, 1/8, 1/16 of it), and drops the knot when the

@@ -192,22 +192,36 @@ void Planner::ConsiderBest(int candidate) {
 }
 
 Op Planner::PickOp() {
+  // The walk builds a whole path from scratch and costs as much as tens of other cycles, so it runs
+  // at a fixed rate rather than by credit (where its many small wins would make it crowd out the
+  // cheap operators).
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  if (unit(rng_) < settings_.walk_probability) return Op::kWalk;
   // EP/N-style adaptive choice: probability follows each operator's recent success rate, with a
   // floor so that no operator dies out.
-  double sum = 0.0;
-  for (double c : credit_) sum += c;
-  const double floor = settings_.min_op_probability;
-  const double scale = 1.0 - kOpCount * floor;
-  std::array<double, kOpCount> p{};
-  for (int i = 0; i < kOpCount; ++i) {
-    p[i] = floor + scale * (sum > 0 ? credit_[i] / sum : 1.0 / kOpCount);
-  }
-  double u = std::uniform_real_distribution<double>(0.0, 1.0)(rng_);
-  for (int i = 0; i < kOpCount - 1; ++i) {
+  const std::array<double, kOpCount> p = CreditProbabilities();
+  double u = unit(rng_);
+  constexpr int kLastCredited = static_cast<int>(Op::kWalk) - 1;
+  for (int i = 0; i < kLastCredited; ++i) {
     if (u < p[i]) return static_cast<Op>(i);
     u -= p[i];
   }
-  return static_cast<Op>(kOpCount - 1);
+  return static_cast<Op>(kLastCredited);
+}
+
+std::array<double, kOpCount> Planner::CreditProbabilities() const {
+  // Over the operators chosen by credit (all but the walk); they share 1 between them.
+  constexpr int kCredited = kOpCount - 1;
+  static_assert(static_cast<int>(Op::kWalk) == kOpCount - 1, "the walk is the last operator");
+  double sum = 0.0;
+  for (int i = 0; i < kCredited; ++i) sum += credit_[i];
+  const double floor = settings_.min_op_probability;
+  const double scale = 1.0 - kCredited * floor;
+  std::array<double, kOpCount> p{};
+  for (int i = 0; i < kCredited; ++i) {
+    p[i] = floor + scale * (sum > 0 ? credit_[i] / sum : 1.0 / kCredited);
+  }
+  return p;
 }
 
 int Planner::Tournament() {
@@ -318,6 +332,9 @@ void Planner::Cycle() {
     case Op::kFlip:
       applied = FlipKnot(child_, ctx_);
       break;
+    case Op::kWalk:
+      applied = WalkPath(child_, ctx_);
+      break;
     case Op::kCrossover: {
       const int other = Tournament();
       applied = Crossover(population_[parent], population_[other], child_, ctx_);
@@ -371,13 +388,10 @@ void Planner::RunUntil(const OccupancyGrid& belief, const std::function<bool()>&
 
 PlannerStats Planner::stats() const {
   PlannerStats s = stats_;
-  double sum = 0.0;
-  for (double c : credit_) sum += c;
-  const double floor = settings_.min_op_probability;
-  for (int i = 0; i < kOpCount; ++i) {
-    s.op_probability[i] =
-        floor + (1.0 - kOpCount * floor) * (sum > 0 ? credit_[i] / sum : 1.0 / kOpCount);
-  }
+  const std::array<double, kOpCount> p = CreditProbabilities();
+  const double walk = settings_.walk_probability;
+  for (int i = 0; i < kOpCount; ++i) s.op_probability[i] = (1.0 - walk) * p[i];
+  s.op_probability[static_cast<int>(Op::kWalk)] = walk;
   s.map_version = clearance_.version();
   s.evaluator = evaluator_.counters();
   return s;

@@ -103,6 +103,7 @@ class Planner {
   Path RandomPath();
   void Cycle();
   Op PickOp();
+  std::array<double, kOpCount> CreditProbabilities() const;
   int Tournament();
   int Worst() const;
   void ConsiderBest(int candidate);

@@ -34,7 +34,8 @@ struct PlannerSettings {
 
   // Adaptive operator choice (EP/N style credit).
   double credit_decay = 0.98;        // [0, 1) per use of the operator
-  double min_op_probability = 0.03;  // [0, 0.125]
+  double min_op_probability = 0.03;  // [0, 0.09] floor of each of the 11 operators chosen by credit
+  double walk_probability = 0.01;    // [0, 0.5] share of cycles that build a path by a walk
 
   // Diversity (niches): two paths whose sample points (kNicheSamples, equally spaced along each)
   // all lie within niche_radius_m of each other's are one niche, i.e. very likely one way round the

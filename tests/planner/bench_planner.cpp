@@ -63,6 +63,36 @@ BENCHMARK(BM_PlanningCycles<RandomMap>)
     ->Arg(16)
     ->Unit(benchmark::kMicrosecond);
 
+// One walk operator (a whole path built from scratch, arena, evader start to goal): what a walk
+// cycle costs, and how often a walk reaches the goal.
+void BM_Walk(benchmark::State& state) {
+  const pe::OccupancyGrid belief = ArenaMap();
+  PlannerSettings settings;
+  Planner planner(settings, pe::TriangleShape{}, 1);
+  planner.SetStart({14.24, 1.0, pe::kPi / 2});
+  planner.SetGoal(Vec2(1.0, 14.24));
+  planner.RunCycles(belief, 1);  // builds the clearance map
+  std::mt19937_64 rng(5);
+  const double band = planner.checker().radii().band_m;
+  const pe::planner::OperatorContext ctx{
+      &planner.settings(), &planner.checker(), &planner.clearance(),
+      belief.origin() + Vec2(band, band),
+      belief.origin() + Vec2(belief.width_m() - band, belief.height_m() - band), &rng};
+  pe::planner::Path seed;
+  seed.knots[0] = Vec2(14.24, 1.0);
+  seed.knots[1] = Vec2(1.0, 14.24);
+  seed.size = 2;
+  std::int64_t reached = 0;
+  for (auto _ : state) {
+    pe::planner::Path path = seed;
+    reached += pe::planner::WalkPath(path, ctx);
+    benchmark::DoNotOptimize(path.size);
+  }
+  state.counters["reached_fraction"] =
+      static_cast<double>(reached) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Walk)->Unit(benchmark::kMicrosecond);
+
 // A whole tick as the firmware runs it: a few new occupied cells, the start moves along the best
 // path, then 25 cycles. Includes re-evaluating the population after each map change.
 void BM_PlanningTicks(benchmark::State& state) {

@@ -96,6 +96,22 @@ TEST(Footprint, PassesAWallWithAnInchToSpare) {
   EXPECT_EQ(f.checker.SegmentCollisions({1.0, 1.0}, {1.0, 3.0}).runs, 1);
 }
 
+TEST(Footprint, FreeRunEndsWhereTheSegmentCheckStartsToFail) {
+  OccupancyGrid g = test::FreeMap(200);
+  test::FillBox(g, 3.0, 1.0, 3.2, 4.0);  // a wall across the ray
+  const Fixture f(g);
+  const Vec2 a(1.0, 2.5);
+  const Vec2 east(1.0, 0.0);
+  const double run = f.checker.FreeRun(a, east, 10.0);
+  // The robot's centre may come within its half base (+ margin) of the wall, no closer.
+  EXPECT_NEAR(run, 3.0 - f.radii.band_m - a.x(), 2.0 * kRes);
+  EXPECT_TRUE(f.checker.SegmentFree(a, a + (run - kRes) * east));
+  EXPECT_FALSE(f.checker.SegmentFree(a, a + (run + kRes) * east));
+  // Open ground up to the limit; the map's edge counts as blocked.
+  EXPECT_DOUBLE_EQ(f.checker.FreeRun(a, Vec2(0.0, 1.0), 1.0), 1.0);
+  EXPECT_LT(f.checker.FreeRun(a, Vec2(-1.0, 0.0), 10.0), a.x());
+}
+
 TEST(Footprint, TurningNearACornerDependsOnTheSweep) {
   // An obstacle 10 inches ahead of the robot: it may face away, but not swing its apex across.
   OccupancyGrid g = test::FreeMap(200);

@@ -287,6 +287,94 @@ TEST(Operators, FlipCarriesACornerAcrossItsObstacleToTheOtherWayRound) {
   EXPECT_FALSE(FlipKnot(straight, free_world.ctx));
 }
 
+// A wall across the whole map, 1 m thick, with a channel through it that the robot can drive along
+// but not turn in (0.45 m wide: more than its base plus margin, less than its turning disc).
+OccupancyGrid ChannelMap() {
+  OccupancyGrid g = test::FreeMap();
+  test::FillBox(g, 2.0, 0.0, 3.0, 2.3);
+  test::FillBox(g, 2.0, 2.75, 3.0, 5.08);
+  return g;
+}
+
+TEST(Operators, RepairThreadsAPassageTooNarrowToTurnIn) {
+  World w(ChannelMap());
+  const Vec2 mid(2.5, 2.525);
+  ASSERT_GE(w.map.ClearanceLowerBound(mid), w.radii.band_m);  // passable
+  ASSERT_LT(w.map.ClearanceLowerBound(mid), w.radii.outer_m);  // but no room to turn
+  // The straight line meets the wall below the channel; no single knot leads through it.
+  const Path p = w.Make({{1.0, 1.5}, {4.0, 1.5}});
+  ASSERT_TRUE(p.collides);
+  Path c = p;
+  ASSERT_TRUE(RepairCollision(c, w.ctx));
+  ExpectEndsAndBounds(p, c, w.ctx);
+  w.evaluator.Evaluate(c, 0.0, w.eval);
+  EXPECT_FALSE(c.collides);
+  // Two new knots, one in front of the wall and one behind it, where the robot can turn.
+  ASSERT_EQ(c.size, 4);
+  EXPECT_LT(c.knots[1].x(), 2.0);
+  EXPECT_GT(c.knots[2].x(), 3.0);
+  for (int i = 1; i <= 2; ++i) EXPECT_GE(w.map.ClearanceLowerBound(c.knots[i]), w.radii.outer_m);
+}
+
+TEST(Operators, WalkBuildsFeasiblePathsThroughANarrowPassage) {
+  World w(ChannelMap());
+  const Path p = w.Make({{1.0, 1.0}, {4.0, 4.0}});
+  int built = 0;
+  for (int t = 0; t < 30; ++t) {
+    Path c = p;
+    if (!WalkPath(c, w.ctx)) {
+      EXPECT_EQ(c.size, p.size);  // unchanged when it fails
+      continue;
+    }
+    ++built;
+    ExpectEndsAndBounds(p, c, w.ctx);
+    w.evaluator.Evaluate(c, 0.0, w.eval);
+    EXPECT_FALSE(c.collides) << "walk " << t;
+    // The channel is the only way: some segment runs along it.
+    bool through = false;
+    for (int i = 0; i + 1 < c.size; ++i) through |= c.knots[i].x() < 2.0 && c.knots[i + 1].x() > 3.0;
+    EXPECT_TRUE(through) << "walk " << t;
+  }
+  EXPECT_GE(built, 10);
+}
+
+TEST(Operators, WalkGoesEveryWayRoundAnObstacle) {
+  OccupancyGrid g = test::FreeMap();
+  test::FillBox(g, 2.0, 2.0, 3.0, 3.0);  // a box on the straight line
+  World w(g);
+  const Path p = w.Make({{1.0, 1.0}, {4.0, 4.0}});
+  int above = 0, below = 0;
+  for (int t = 0; t < 40; ++t) {
+    Path c = p;
+    if (!WalkPath(c, w.ctx)) continue;
+    w.evaluator.Evaluate(c, 0.0, w.eval);
+    ASSERT_FALSE(c.collides);
+    // Which side of the diagonal the path passes the box on.
+    double side = 0.0;
+    for (int i = 1; i + 1 < c.size; ++i) side += c.knots[i].y() - c.knots[i].x();
+    above += side > 0;
+    below += side < 0;
+  }
+  EXPECT_GT(above, 0);
+  EXPECT_GT(below, 0);
+}
+
+TEST(Operators, WalkFailsWithoutChangingThePathWhenTheGoalIsWalledOff) {
+  OccupancyGrid g = test::FreeMap();
+  test::FillBox(g, 3.0, 3.0, 4.6, 3.1);
+  test::FillBox(g, 3.0, 4.5, 4.6, 4.6);
+  test::FillBox(g, 3.0, 3.0, 3.1, 4.6);
+  test::FillBox(g, 4.5, 3.0, 4.6, 4.6);
+  World w(g);
+  const Path p = w.Make({{1.0, 1.0}, {3.8, 3.8}});
+  for (int t = 0; t < 5; ++t) {
+    Path c = p;
+    EXPECT_FALSE(WalkPath(c, w.ctx));
+    EXPECT_EQ(c.size, p.size);
+    EXPECT_EQ(c.knots[1], p.knots[1]);
+  }
+}
+
 TEST(Operators, ShortcutDropsKnotsThatAreNotNeeded) {
   OccupancyGrid g = test::FreeMap();
   test::FillBox(g, 2.4, 1.0, 2.6, 2.6);
