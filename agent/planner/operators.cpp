@@ -470,9 +470,8 @@ bool WalkPath(Path& path, const OperatorContext& ctx) {
     const bool greedy = unit(*ctx.rng) < greed;
     int threads_left = kThreadsPerStep;
     for (int k = 0; k < kRays; ++k, ++rays) {
-      const double ang = unit(*ctx.rng) < 0.25 ? std::uniform_real_distribution<double>(-kPi, kPi)(
-                                                     *ctx.rng)
-                                               : aim + Gauss(*ctx.rng, 1.0);
+      const bool anywhere = unit(*ctx.rng) < 0.25;
+      const double ang = anywhere ? kPi * (2.0 * unit(*ctx.rng) - 1.0) : aim + Gauss(*ctx.rng, 1.0);
       const Vec2 dir(std::cos(ang), std::sin(ang));
       const double run = ctx.checker->FreeRun(cur, dir, max_m) - res;
       if (threads_left > 0 && run < max_m - 2.0 * res) {

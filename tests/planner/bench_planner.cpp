@@ -75,9 +75,12 @@ void BM_Walk(benchmark::State& state) {
   std::mt19937_64 rng(5);
   const double band = planner.checker().radii().band_m;
   const pe::planner::OperatorContext ctx{
-      &planner.settings(), &planner.checker(), &planner.clearance(),
+      &planner.settings(),
+      &planner.checker(),
+      &planner.clearance(),
       belief.origin() + Vec2(band, band),
-      belief.origin() + Vec2(belief.width_m() - band, belief.height_m() - band), &rng};
+      belief.origin() + Vec2(belief.width_m() - band, belief.height_m() - band),
+      &rng};
   pe::planner::Path seed;
   seed.knots[0] = Vec2(14.24, 1.0);
   seed.knots[1] = Vec2(1.0, 14.24);

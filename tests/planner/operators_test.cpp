@@ -299,7 +299,7 @@ OccupancyGrid ChannelMap() {
 TEST(Operators, RepairThreadsAPassageTooNarrowToTurnIn) {
   World w(ChannelMap());
   const Vec2 mid(2.5, 2.525);
-  ASSERT_GE(w.map.ClearanceLowerBound(mid), w.radii.band_m);  // passable
+  ASSERT_GE(w.map.ClearanceLowerBound(mid), w.radii.band_m);   // passable
   ASSERT_LT(w.map.ClearanceLowerBound(mid), w.radii.outer_m);  // but no room to turn
   // The straight line meets the wall below the channel; no single knot leads through it.
   const Path p = w.Make({{1.0, 1.5}, {4.0, 1.5}});
@@ -332,7 +332,8 @@ TEST(Operators, WalkBuildsFeasiblePathsThroughANarrowPassage) {
     EXPECT_FALSE(c.collides) << "walk " << t;
     // The channel is the only way: some segment runs along it.
     bool through = false;
-    for (int i = 0; i + 1 < c.size; ++i) through |= c.knots[i].x() < 2.0 && c.knots[i + 1].x() > 3.0;
+    for (int i = 0; i + 1 < c.size; ++i)
+      through |= c.knots[i].x() < 2.0 && c.knots[i + 1].x() > 3.0;
     EXPECT_TRUE(through) << "walk " << t;
   }
   EXPECT_GE(built, 10);
