@@ -323,6 +323,9 @@ void Planner::Cycle() {
     case Op::kRepair:
       applied = RepairCollision(child_, ctx_);
       break;
+    case Op::kFresh:
+      applied = FreshPath(child_, ctx_);
+      break;
     case Op::kTighten:
       applied = TightenKnot(child_, ctx_);
       break;
