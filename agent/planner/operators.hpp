@@ -80,10 +80,13 @@ bool RepairCollision(Path& path, const OperatorContext& ctx);
 // start-goal line), then repairs it as RepairCollision would (several passes) and shortcuts it,
 // so that a path of a new way round arrives nearly as short as its class allows.
 bool FreshPath(Path& path, const OperatorContext& ctx);
-// Diversity that arrives feasible: a random walk from the robot, each step straight to a spot the
-// robot can reach and turn at (of 8 rays, mostly aimed at the goal, the spot nearest the goal),
-// until the goal is in reach; then shortcut. Returns false when the walk gets stuck or runs out of
-// knots (the path is unchanged).
+// Diversity that arrives feasible (a new way round, not a change of an old one): a random walk from
+// the robot to the goal, each step straight to a spot the robot can reach and turn at. Of 8 rays
+// per step (most aimed roughly at the goal), it takes the spot nearest the goal (on a share of the
+// steps that each walk draws, else a random one), never within a turning radius of where it has
+// been; a ray that meets an obstacle beside a passage too narrow to turn in may thread it instead.
+// Dead ends are backed out of, depth first. Then the path is shortcut. Returns false (the path
+// unchanged) when 400 rays do not reach the goal or the shortcut path has too many knots.
 bool WalkPath(Path& path, const OperatorContext& ctx);
 // Taut string (the optimum is the taut path round the obstacles): moves a random interior knot of a
 // feasible path straight towards the line between its neighbours, as far as its two segments and

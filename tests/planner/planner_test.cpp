@@ -255,6 +255,36 @@ TEST(Planner, BadSettingsAreReportedByName) {
   }
 }
 
+TEST(Planner, WalksTakeTheirSetShareOfCycles) {
+  OccupancyGrid g = test::FreeMap(200);
+  test::FillBox(g, 2.0, 1.5, 3.0, 3.5);
+  for (const double share : {0.0, 0.1}) {
+    PlannerSettings s;
+    s.walk_probability = share;
+    Planner planner(s, TriangleShape{}, 3);
+    planner.SetStart({1.0, 2.5, 0.0});
+    planner.SetGoal({4.0, 2.5});
+    planner.RunCycles(g, 4000);
+    const PlannerStats st = planner.stats();
+    const auto walks = static_cast<double>(st.op_uses[static_cast<int>(Op::kWalk)]);
+    // Binomial: 4000 * 0.1 = 400 +- 19 (one sigma).
+    EXPECT_NEAR(walks, 4000 * share, 80.0) << "share " << share;
+    double sum = 0.0;
+    for (const double p : st.op_probability) sum += p;
+    EXPECT_NEAR(sum, 1.0, 1e-9);
+    EXPECT_DOUBLE_EQ(st.op_probability[static_cast<int>(Op::kWalk)], share);
+    EXPECT_TRUE(planner.BestFeasible());
+  }
+  PlannerSettings bad;
+  bad.walk_probability = 0.6;
+  try {
+    Planner planner(bad, TriangleShape{}, 1);
+    FAIL() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("walk_probability"), std::string::npos) << e.what();
+  }
+}
+
 // A box in the middle of the way with two nearly equal ways round: the population must keep both
 // (niches), not converge on one.
 TEST(Planner, KeepsBothWaysRoundAnObstacle) {
