@@ -7,6 +7,8 @@
 #include "agent/reactive/obstacle_avoidance.hpp"
 #include "agent/reactive/pure_pursuit.hpp"
 #include "agent/state.hpp"
+#include "common/geometry.hpp"
+#include "common/grid.hpp"
 
 namespace pe::agent {
 namespace {
@@ -33,6 +35,7 @@ constexpr std::uint64_t kSeedSalt = 0x6d6f746f72ULL;
 
 MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
     : geometry_{config.footprint.base_m, config.max_wheel_speed_mps},
+      footprint_(config.footprint),
       period_s_(period_s),
       lookahead_m_(config.control.lookahead_m),
       max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
@@ -92,6 +95,27 @@ Twist MotorControlTask::RandomWalk(const AgentState& state) {
   return SteerToHeading(state.pose, walk_heading_rad_, geometry_);
 }
 
+WheelSpeeds MotorControlTask::GuardBody(const AgentState& state, const WheelSpeeds& wheels) const {
+  if (state.belief.cells().empty()) return wheels;
+  const auto hits = [&](const Twist& t) {
+    // One period ahead, straight-line approximation of the arc (a few cm at most).
+    const Pose2 next{state.pose.x + t.v_mps * std::cos(state.pose.theta) * period_s_,
+                     state.pose.y + t.v_mps * std::sin(state.pose.theta) * period_s_,
+                     state.pose.theta + t.omega_rps * period_s_};
+    return TriangleHitsOccupied(state.belief, TriangleVertices(next, footprint_));
+  };
+  const Twist t = WheelsToTwist(wheels, geometry_);
+  if (!hits(t) || TriangleHitsOccupied(state.belief, TriangleVertices(state.pose, footprint_))) {
+    return wheels;
+  }
+  // The sweep would put a corner of the body (which the front range sensors do not watch) into a
+  // known obstacle, and the whole move would be refused: keep the part that is free.
+  if (const Twist straight{t.v_mps, 0.0}; !hits(straight))
+    return TwistToWheels(straight, geometry_);
+  if (const Twist spin{0.0, t.omega_rps}; !hits(spin)) return TwistToWheels(spin, geometry_);
+  return wheels;
+}
+
 void MotorControlTask::Run(AgentState& state) {
   RecordTrail(state.pose.position());
   const BehaviourDecision& b = state.behaviour;
@@ -132,6 +156,7 @@ void MotorControlTask::Run(AgentState& state) {
     out = r.wheels;
     state.avoidance_active = r.overridden;
   }
+  if (following && !state.avoidance_active) out = GuardBody(state, out);
   state.wheels = out;
 
   const double turn = WheelsToTwist(out, geometry_).omega_rps;
