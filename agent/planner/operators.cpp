@@ -41,8 +41,6 @@ const char* OpName(Op op) {
       return "repair";
     case Op::kCrossover:
       return "crossover";
-    case Op::kFresh:
-      return "fresh";
     case Op::kTighten:
       return "tighten";
     case Op::kFlip:
@@ -402,30 +400,6 @@ bool RepairCollision(Path& path, const OperatorContext& ctx) {
   const RepairMemory memory = path.repair;
   RepairPasses(path, ctx, kRepairPasses - 1);
   path.repair = memory;
-  return true;
-}
-
-bool FreshPath(Path& path, const OperatorContext& ctx) {
-  const Vec2 s = path.start(), g = path.goal();
-  const Vec2 d = g - s;
-  const int n = std::min(UniformInt(*ctx.rng, 1, 3), ctx.settings->max_knots - 2);
-  if (n < 1) return false;
-  std::array<std::pair<double, Vec2>, kMaxKnots> knots;
-  std::uniform_real_distribution<double> ux(ctx.lo.x(), ctx.hi.x()), uy(ctx.lo.y(), ctx.hi.y());
-  for (int i = 0; i < n; ++i) {
-    // Insertion sort by progress along start -> goal.
-    const Vec2 q(ux(*ctx.rng), uy(*ctx.rng));
-    const double t = (q - s).dot(d);
-    int j = i;
-    for (; j > 0 && knots[j - 1].first > t; --j) knots[j] = knots[j - 1];
-    knots[j] = {t, q};
-  }
-  path.size = 1;
-  for (int i = 0; i < n; ++i) path.knots[path.size++] = knots[i].second;
-  path.knots[path.size++] = g;
-  path.repair = {};
-  RepairPasses(path, ctx, kRepairPasses + 1);
-  Shortcut(path, ctx);
   return true;
 }
 

@@ -25,12 +25,11 @@ enum class Op : int {
   kSmooth,
   kRepair,
   kCrossover,
-  kFresh,
   kTighten,
   kFlip,
   kWalk,
 };
-inline constexpr int kOpCount = 12;
+inline constexpr int kOpCount = 11;
 const char* OpName(Op op);
 
 struct OperatorContext {
@@ -76,10 +75,6 @@ bool SmoothCorner(Path& path, const OperatorContext& ctx);
 // repair_growth times further than before, so that the path spirals off an obstacle that is
 // revealed bit by bit.
 bool RepairCollision(Path& path, const OperatorContext& ctx);
-// Diversity: replaces the interior by 1..3 knots drawn uniformly over the map (in order along the
-// start-goal line), then repairs it as RepairCollision would (several passes) and shortcuts it,
-// so that a path of a new way round arrives nearly as short as its class allows.
-bool FreshPath(Path& path, const OperatorContext& ctx);
 // Diversity that arrives feasible (a new way round, not a change of an old one): a random walk from
 // the robot to the goal, each step straight to a spot the robot can reach and turn at. Of 8 rays
 // per step (most aimed roughly at the goal), it takes the spot nearest the goal (on a share of the

@@ -323,9 +323,6 @@ void Planner::Cycle() {
     case Op::kRepair:
       applied = RepairCollision(child_, ctx_);
       break;
-    case Op::kFresh:
-      applied = FreshPath(child_, ctx_);
-      break;
     case Op::kTighten:
       applied = TightenKnot(child_, ctx_);
       break;

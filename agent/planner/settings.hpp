@@ -12,7 +12,7 @@ struct PlannerSettings {
   // Population and path size.
   int population = 16;        // [2, 256] paths kept
   int max_knots = 24;         // [3, 32] knots per path, start and goal included
-  int initial_knots_max = 3;  // [0, 8] random interior knots of a fresh path
+  int initial_knots_max = 3;  // [0, 8] random interior knots of an initial path
 
   // Evaluation F = sum seg lengths + C * C_w + (sum arc lengths) * A_w (+ behaviour terms).
   double collision_weight = 10.0;   // C_w [0, 1e6] metres-equivalent per collision
@@ -34,7 +34,7 @@ struct PlannerSettings {
 
   // Adaptive operator choice (EP/N style credit).
   double credit_decay = 0.98;        // [0, 1) per use of the operator
-  double min_op_probability = 0.03;  // [0, 0.09] floor of each of the 11 operators chosen by credit
+  double min_op_probability = 0.03;  // [0, 0.09] floor of each of the 10 operators chosen by credit
   double walk_probability = 0.01;    // [0, 0.5] share of cycles that build a path by a walk
 
   // Diversity (niches): two paths whose sample points (kNicheSamples, equally spaced along each)
