@@ -156,7 +156,7 @@ void MotorControlTask::Run(AgentState& state) {
     out = r.wheels;
     state.avoidance_active = r.overridden;
   }
-  if (following && !state.avoidance_active) out = GuardBody(state, out);
+  if (!b.open_loop) out = GuardBody(state, out);
   state.wheels = out;
 
   const double turn = WheelsToTwist(out, geometry_).omega_rps;

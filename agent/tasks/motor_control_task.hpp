@@ -5,9 +5,10 @@
 // obstacles (unless the decision turns it off). Also feeds the stuck detector and keeps the
 // turn-rate figures for telemetry. Path following is slew-limited in turn rate
 // (control.turn_accel_rps2), so that a switch to a new best path does not jerk the robot;
-// Algorithm 2, the random walk and policies are not (they must react at once). Path following
-// also keeps the body's corners off known obstacles (GuardBody): the simulator, like a bumper,
-// refuses a whole move that would overlap one, and a rear corner scraping an edge froze the robot.
+// Algorithm 2, the random walk and policies are not (they must react at once). Last, every
+// command but a policy's keeps the body's corners off known obstacles (GuardBody): the simulator,
+// like a bumper, refuses a whole move that would overlap one, and a rear corner on an edge (which
+// no range sensor sees) froze the robot.
 
 #include <deque>
 #include <optional>
@@ -29,8 +30,8 @@ class MotorControlTask : public Task {
 
  private:
   Twist RandomWalk(const AgentState& state);
-  // Path following: a command whose next footprint would overlap a known obstacle (while the
-  // present one does not) loses its turn, else its forward speed, whichever leaves it free.
+  // A command whose next footprint would overlap a known obstacle (while the present one does not)
+  // loses its turn, else its forward speed, whichever leaves it free.
   WheelSpeeds GuardBody(const AgentState& state, const WheelSpeeds& wheels) const;
   // Where the robot was `distance_m` back along its trail, if the trail is that long.
   std::optional<Vec2> TrailPointBack(const Vec2& position, double distance_m) const;

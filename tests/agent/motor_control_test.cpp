@@ -4,6 +4,8 @@
 #include "agent/state.hpp"
 #include "agent/tasks/motor_control_task.hpp"
 #include "agent/tasks/stuck_detector.hpp"
+#include "common/geometry.hpp"
+#include "common/grid.hpp"
 #include "test_world.hpp"
 
 namespace pe::agent {
@@ -84,6 +86,34 @@ TEST(MotorControl, AlgorithmTwoOverridesThePathNextToAWall) {
   task.Run(s);
   EXPECT_TRUE(s.avoidance_active);
   EXPECT_LE(s.wheels.left + s.wheels.right, 1e-12);  // no forward motion
+}
+
+TEST(MotorControl, KeepsTheBodysCornersOffKnownObstacles) {
+  const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
+  fake::TestWorld w = fake::EmptyWorld(c);
+  // A wall edge just under the rear right corner (facing east, the corner is at y - base/2), which
+  // no range sensor sees: a left turn would swing that corner down into it.
+  const double top = 111 * c.world.resolution_m;  // upper edge of cell row 110
+  fake::FillBox(w.grid, {2.6, top - 0.5 * c.world.resolution_m},
+                {2.95, top - 0.5 * c.world.resolution_m});
+  const Pose2 pose{3.0, top + 0.004 + c.footprint.base_m / 2.0, 0.0};
+  ASSERT_FALSE(TriangleHitsOccupied(w.grid, TriangleVertices(pose, c.footprint)));
+  MotorControlTask task(c, 0.05);
+  AgentState s;
+  s.pose = pose;
+  s.frame = fake::MakeFrame(c, w, s.pose, 0);
+  s.belief = w.grid;
+  s.behaviour.goal = Vec2(3.5, 3.6);  // ahead and to the left
+  task.Run(s);
+  EXPECT_FALSE(s.avoidance_active);
+  EXPECT_GT(s.wheels.left, 0.0);
+  EXPECT_DOUBLE_EQ(s.wheels.left, s.wheels.right);  // straight on first, off the edge
+  // With nothing there the same command turns left at once.
+  MotorControlTask free_task(c, 0.05);
+  AgentState f = s;
+  f.belief = fake::EmptyWorld(c).grid;
+  free_task.Run(f);
+  EXPECT_GT(f.wheels.right, f.wheels.left);
 }
 
 TEST(StuckDetector, FlagsNoProgressWhileTryingToMove) {
