@@ -244,15 +244,19 @@ TEST(Planner, RealTimeBudgetStopsWhenTold) {
   EXPECT_EQ(planner.stats().cycles, 80u);  // 8 cycles between checks
 }
 
-TEST(Planner, BadSettingsAreReportedByName) {
-  PlannerSettings s;
-  s.population = 1;
+void ExpectRejectedNaming(const PlannerSettings& s, const std::string& field) {
   try {
     Planner planner(s, TriangleShape{}, 1);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("population"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
   }
+}
+
+TEST(Planner, BadSettingsAreReportedByName) {
+  PlannerSettings s;
+  s.population = 1;
+  ExpectRejectedNaming(s, "population");
 }
 
 TEST(Planner, WalksTakeTheirSetShareOfCycles) {
@@ -277,12 +281,7 @@ TEST(Planner, WalksTakeTheirSetShareOfCycles) {
   }
   PlannerSettings bad;
   bad.walk_probability = 0.6;
-  try {
-    Planner planner(bad, TriangleShape{}, 1);
-    FAIL() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("walk_probability"), std::string::npos) << e.what();
-  }
+  ExpectRejectedNaming(bad, "walk_probability");
 }
 
 // A box in the middle of the way with two nearly equal ways round: the population must keep both
