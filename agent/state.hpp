@@ -98,9 +98,10 @@ struct AgentState {
   double turn_rate_cmd_rps = 0.0;
   double max_turn_rate_jump_rps = 0.0;
   // The same, counting only ticks where both commands came from following the path / goal (no
-  // Algorithm 2 override, random walk or policy): what a switch of best path can cause.
+  // Algorithm 2 override, body guard, random walk or policy): what a switch of best path can cause.
   double max_path_turn_rate_jump_rps = 0.0;
   bool avoidance_active = false;
+  bool body_guard_active = false;  // motor control dropped part of a move that would hit the belief
 
   // Outputs for the driver: set by the telemetry and belief tasks when a message is due.
   bool telemetry_due = false;

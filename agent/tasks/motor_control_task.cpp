@@ -156,11 +156,18 @@ void MotorControlTask::Run(AgentState& state) {
     out = r.wheels;
     state.avoidance_active = r.overridden;
   }
-  if (!b.open_loop) out = GuardBody(state, out);
+  if (!b.open_loop) {
+    const WheelSpeeds guarded = GuardBody(state, out);
+    state.body_guard_active = !(guarded == out);
+    out = guarded;
+  } else {
+    state.body_guard_active = false;
+  }
   state.wheels = out;
 
   const double turn = WheelsToTwist(out, geometry_).omega_rps;
-  const bool path_tick = following && !state.avoidance_active;
+  // The path's own smoothness: reactive overrides (Algorithm 2, the body guard) are left out.
+  const bool path_tick = following && !state.avoidance_active && !state.body_guard_active;
   if (have_last_turn_) {
     const double jump = std::abs(turn - state.turn_rate_cmd_rps);
     state.max_turn_rate_jump_rps = std::max(state.max_turn_rate_jump_rps, jump);

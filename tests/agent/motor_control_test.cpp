@@ -108,12 +108,14 @@ TEST(MotorControl, KeepsTheBodysCornersOffKnownObstacles) {
   EXPECT_FALSE(s.avoidance_active);
   EXPECT_GT(s.wheels.left, 0.0);
   EXPECT_DOUBLE_EQ(s.wheels.left, s.wheels.right);  // straight on first, off the edge
+  EXPECT_TRUE(s.body_guard_active);
   // With nothing there the same command turns left at once.
   MotorControlTask free_task(c, 0.05);
   AgentState f = s;
   f.belief = fake::EmptyWorld(c).grid;
   free_task.Run(f);
   EXPECT_GT(f.wheels.right, f.wheels.left);
+  EXPECT_FALSE(f.body_guard_active);
 }
 
 TEST(StuckDetector, FlagsNoProgressWhileTryingToMove) {
