@@ -27,7 +27,8 @@ FootprintRadii FootprintRadii::For(const TriangleShape& shape, double margin_m) 
 
 namespace {
 
-// CellWalk over the clearance map's cells, from a to b.
+// CellWalk over the clearance map's cells, from a to b; visit(ix, iy, t_enter_m) returns true to
+// stop.
 template <typename Visit>
 void Traverse(const ClearanceMap& map, const Vec2& a, const Vec2& b, Visit&& visit) {
   const double res = map.resolution_m();
@@ -36,12 +37,12 @@ void Traverse(const ClearanceMap& map, const Vec2& a, const Vec2& b, Visit&& vis
   const Vec2 d = b - a;
   const double len = d.norm() / res;
   if (len <= 0.0) {
-    visit(static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)));
+    visit(static_cast<int>(std::floor(gx)), static_cast<int>(std::floor(gy)), 0.0);
     return;
   }
   CellWalk w(gx, gy, d.x() / (len * res), d.y() / (len * res));
   while (w.t <= len) {
-    if (visit(w.ix, w.iy)) return;
+    if (visit(w.ix, w.iy, w.t * res)) return;
     w.Step();
   }
 }
@@ -56,7 +57,7 @@ FootprintChecker::Hits FootprintChecker::SegmentCollisionsBelow(const Vec2& a, c
                                                                 long bound) const {
   Hits hits;
   bool inside = false;
-  Traverse(*map_, a, b, [&](int ix, int iy) {
+  Traverse(*map_, a, b, [&](int ix, int iy, double) {
     const bool blocked = map_->BandBlocked(ix, iy);
     hits.runs += blocked && !inside;
     hits.cells += blocked;
@@ -68,7 +69,7 @@ FootprintChecker::Hits FootprintChecker::SegmentCollisionsBelow(const Vec2& a, c
 
 std::optional<Vec2> FootprintChecker::FirstBlocked(const Vec2& a, const Vec2& b) const {
   std::optional<Vec2> hit;
-  Traverse(*map_, a, b, [&](int ix, int iy) {
+  Traverse(*map_, a, b, [&](int ix, int iy, double) {
     if (!map_->BandBlocked(ix, iy)) return false;
     hit = map_->CellCentre(ix, iy);
     return true;
@@ -77,15 +78,13 @@ std::optional<Vec2> FootprintChecker::FirstBlocked(const Vec2& a, const Vec2& b)
 }
 
 double FootprintChecker::FreeRun(const Vec2& a, const Vec2& dir, double max_m) const {
-  const double res = map_->resolution_m();
-  CellWalk w((a.x() - map_->origin().x()) / res, (a.y() - map_->origin().y()) / res, dir.x(),
-             dir.y());
-  const double max_t = max_m / res;
-  while (w.t <= max_t) {
-    if (map_->BandBlocked(w.ix, w.iy)) return w.t * res;
-    w.Step();
-  }
-  return max_m;
+  double run = max_m;
+  Traverse(*map_, a, a + max_m * dir, [&](int ix, int iy, double t_enter_m) {
+    if (!map_->BandBlocked(ix, iy)) return false;
+    run = t_enter_m;
+    return true;
+  });
+  return run;
 }
 
 bool FootprintChecker::TurnFree(const Vec2& p, double h_in_rad, double h_out_rad) const {

@@ -464,22 +464,18 @@ bool WalkPath(Path& path, const OperatorContext& ctx) {
         }
       }
       if (run < 2.0 * res) continue;
-      for (double t = run * std::uniform_real_distribution<double>(0.3, 1.0)(*ctx.rng);
-           t > ctx.settings->min_knot_spacing_m;) {
-        const Vec2 q = cur + t * dir;
-        const double c = q != ctx.Clamp(q) ? 0.0 : ctx.map->ClearanceLowerBound(q);
-        if (c < need) {
-          t -= res * std::max(1.0, std::floor((need - c) / res - 1.5));  // as MarchToClear
-          continue;
-        }
-        if (visited(q)) break;
-        const double d = greedy ? (g - q).norm() : unit(*ctx.rng);
-        if (d < best_d) {
-          best_d = d;
-          best_q = q;
-          via = false;
-        }
-        break;
+      // A random spot along the ray, backed off towards the robot to where it can turn.
+      const double t = run * std::uniform_real_distribution<double>(0.3, 1.0)(*ctx.rng);
+      const Vec2 far = cur + t * dir;
+      const double back = MarchToClear(ctx, far, -dir, 0.0, t - ctx.settings->min_knot_spacing_m);
+      if (back < 0) continue;
+      const Vec2 q = far - back * dir;
+      if (visited(q)) continue;
+      const double d = greedy ? (g - q).norm() : unit(*ctx.rng);
+      if (d < best_d) {
+        best_d = d;
+        best_q = q;
+        via = false;
       }
     }
     if (!std::isfinite(best_d)) {

@@ -14,6 +14,10 @@ double DistToSegment(const Vec2& p, const Vec2& a, const Vec2& b) {
   return (p - (a + t * d)).norm();
 }
 
+// The operators chosen by credit: all but the walk, which runs at a fixed rate.
+constexpr int kCredited = static_cast<int>(Op::kWalk);
+static_assert(kCredited == kOpCount - 1, "the walk is the last operator");
+
 const PlannerSettings& Validated(const PlannerSettings& s) {
   ValidatePlannerSettings(s);
   return s;
@@ -201,18 +205,15 @@ Op Planner::PickOp() {
   // floor so that no operator dies out.
   const std::array<double, kOpCount> p = CreditProbabilities();
   double u = unit(rng_);
-  constexpr int kLastCredited = static_cast<int>(Op::kWalk) - 1;
-  for (int i = 0; i < kLastCredited; ++i) {
+  for (int i = 0; i < kCredited - 1; ++i) {
     if (u < p[i]) return static_cast<Op>(i);
     u -= p[i];
   }
-  return static_cast<Op>(kLastCredited);
+  return static_cast<Op>(kCredited - 1);
 }
 
 std::array<double, kOpCount> Planner::CreditProbabilities() const {
-  // Over the operators chosen by credit (all but the walk); they share 1 between them.
-  constexpr int kCredited = kOpCount - 1;
-  static_assert(static_cast<int>(Op::kWalk) == kOpCount - 1, "the walk is the last operator");
+  // The operators chosen by credit share 1 between them; the walk's entry stays 0.
   double sum = 0.0;
   for (int i = 0; i < kCredited; ++i) sum += credit_[i];
   const double floor = settings_.min_op_probability;

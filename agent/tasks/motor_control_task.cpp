@@ -156,13 +156,9 @@ void MotorControlTask::Run(AgentState& state) {
     out = r.wheels;
     state.avoidance_active = r.overridden;
   }
-  if (!b.open_loop) {
-    const WheelSpeeds guarded = GuardBody(state, out);
-    state.body_guard_active = !(guarded == out);
-    out = guarded;
-  } else {
-    state.body_guard_active = false;
-  }
+  const WheelSpeeds guarded = b.open_loop ? out : GuardBody(state, out);
+  state.body_guard_active = !(guarded == out);
+  out = guarded;
   state.wheels = out;
 
   const double turn = WheelsToTwist(out, geometry_).omega_rps;
