@@ -14,6 +14,7 @@ add_library(pe_agent_core STATIC
   firmware.cpp
   frame_gate.cpp
   mode_timer.cpp
+  motion_account.cpp
   scheduler.cpp
   watchdog.cpp
   policies/policy.cpp

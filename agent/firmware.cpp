@@ -43,7 +43,8 @@ Firmware::Firmware(const AgentConfig& config, std::optional<Policy> policy, Firm
       gate_(config.robot_id, config.vision.rays,
             LimitsFor(config.world.origin_x_m, config.world.origin_y_m, config.world.width_m,
                       config.world.height_m, config.vision.range_m)),
-      scheduler_(std::move(clock)) {
+      scheduler_(std::move(clock)),
+      motion_(config.max_wheel_speed_mps, config.control.stuck_window_s) {
   state_.belief = EmptyBelief(config_.world);
   const TimingConfig& t = config_.timing;
   // Other robots are assumed to share our footprint (the scenario's robots do).
@@ -94,6 +95,7 @@ MotorCommand Firmware::Step(const SensorFrame& frame) {
   state_.now_s = frame.now_s();
   state_.pose = frame.pose;
   scheduler_.Tick(frame.utime_us, state_, Phase::kReact);
+  motion_.Update(state_);
   deliberation_pending_ = true;
   MotorCommand cmd;
   cmd.nonce = frame.nonce;

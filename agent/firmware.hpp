@@ -22,6 +22,7 @@
 #include "agent/hal/motor_command.hpp"
 #include "agent/hal/sensor_frame.hpp"
 #include "agent/mode_timer.hpp"
+#include "agent/motion_account.hpp"
 #include "agent/policies/policy.hpp"
 #include "agent/scheduler.hpp"
 #include "agent/state.hpp"
@@ -76,6 +77,8 @@ class Firmware {
   const FrameCounters& counters() const { return gate_.counters(); }
   const std::vector<TaskStatus>& task_status() const { return scheduler_.status(); }
   const std::optional<MotorCommand>& last_command() const { return last_command_; }
+  // Stuck-detector firings, stalled time and declared holds (the summary's stall figures).
+  const MotionAccount& motion() const { return motion_; }
 
  private:
   AgentConfig config_;
@@ -84,6 +87,7 @@ class Firmware {
   TelemetryData telemetry_;
   AgentState state_;
   Scheduler scheduler_;
+  MotionAccount motion_;
   std::optional<MotorCommand> last_command_;
   bool deliberation_pending_ = false;
 };

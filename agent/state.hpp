@@ -29,6 +29,8 @@ struct BehaviourDecision {
   std::optional<Vec2> goal;
   bool flee = false;         // the planner should reward an immediate turn
   bool random_walk = false;  // reactive wandering overrides the path
+  // A deliberate stop (an evader waiting at its hiding point): not a stall (common/stall_meter).
+  bool hold = false;
   // Scripted policies drive the wheels directly (open loop); Algorithm 2 still applies when
   // `avoid_obstacles` is set.
   std::optional<WheelSpeeds> open_loop;

@@ -28,6 +28,25 @@ std::string SummaryJson(const Firmware& fw) {
   j["max_turn_rate_jump_rps"] = s.max_turn_rate_jump_rps;
   j["max_path_turn_rate_jump_rps"] = s.max_path_turn_rate_jump_rps;
   j["planner_cycles"] = s.planner_cycles;
+  const MotionAccount& motion = fw.motion();
+  j["stuck_firings"] = motion.stuck_firings();
+  nlohmann::ordered_json firings = nlohmann::ordered_json::array();
+  for (const StuckFiring& f : motion.firings()) {
+    firings.push_back({{"t_s", f.t_s},
+                       {"x_m", f.position.x()},
+                       {"y_m", f.position.y()},
+                       {"mode", f.mode},
+                       {"avoidance_share", f.avoidance_share},
+                       {"guard_share", f.guard_share},
+                       {"spin_share", f.spin_share},
+                       {"infeasible_share", f.infeasible_share},
+                       {"goal_distance_m", f.has_goal ? f.goal_distance_m : -1.0}});
+  }
+  j["stuck_events"] = firings;
+  j["stalled_s"] = motion.stalled_s();
+  nlohmann::ordered_json holds = nlohmann::ordered_json::array();
+  for (const auto& [from_s, to_s] : motion.holds()) holds.push_back({from_s, to_s});
+  j["holds_s"] = holds;
   const FrameCounters& c = fw.counters();
   j["frames"] = {{"accepted", c.accepted},
                  {"rejected", c.rejected},

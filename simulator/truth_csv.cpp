@@ -12,11 +12,12 @@ TruthCsvBus::TruthCsvBus(Bus& inner, const Scenario& scenario, const std::string
   out_.precision(17);
   out_ << "tick,t_s";
   for (const RobotSpec& r : scenario.robots) {
-    out_ << "," << r.id << "_x_m," << r.id << "_y_m," << r.id << "_theta_rad";
+    out_ << "," << r.id << "_x_m," << r.id << "_y_m," << r.id << "_theta_rad," << r.id
+         << "_blocked";
   }
   out_ << "\n-1,0";
   for (const RobotSpec& r : scenario.robots) {
-    out_ << "," << r.start.x << "," << r.start.y << "," << r.start.theta;
+    out_ << "," << r.start.x << "," << r.start.y << "," << r.start.theta << ",0";
   }
   out_ << "\n";
 }
@@ -25,7 +26,9 @@ void TruthCsvBus::PublishTruth(const pe::world_state_t& msg) {
   inner_.PublishTruth(msg);
   out_ << msg.tick << "," << std::setprecision(12) << static_cast<double>(msg.utime) / 1e6
        << std::setprecision(17);
-  for (const pe::robot_state_t& r : msg.robots) out_ << "," << r.x << "," << r.y << "," << r.theta;
+  for (const pe::robot_state_t& r : msg.robots) {
+    out_ << "," << r.x << "," << r.y << "," << r.theta << "," << (r.blocked ? 1 : 0);
+  }
   out_ << "\n";
 }
 

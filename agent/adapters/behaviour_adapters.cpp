@@ -32,6 +32,7 @@ BehaviourDecision ToDecision(const behaviour::BehaviourOutput& out) {
   d.goal = out.goal;
   d.flee = out.flee;
   d.random_walk = out.random_walk;
+  d.hold = out.hold;
   return d;
 }
 

@@ -61,6 +61,8 @@ BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
       break;
   }
   if (mode_ == EvaderMode::kEvade) UpdateHidingPoint(in);
+  // Waiting at the hiding point is a declared hold, not a stall.
+  hiding_ = mode_ == EvaderMode::kEvade && hide_ && in.target_reached;
   return finish();
 }
 
@@ -94,6 +96,7 @@ BehaviourOutput EvaderBehaviour::Output() const {
   out.goal = acting == EvaderMode::kEvade && hide_ ? *hide_ : goal_;
   out.flee = mode_ == EvaderMode::kFlee;
   out.random_walk = mode_ == EvaderMode::kRandomWalk;
+  out.hold = hiding_;
   return out;
 }
 

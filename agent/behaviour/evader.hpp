@@ -74,6 +74,7 @@ class EvaderBehaviour {
   double random_walk_until_s_ = 0.0;
   std::optional<Vec2> hide_;
   double hide_score_ = 0.0;
+  bool hiding_ = false;  // at the hiding point, waiting (a declared hold)
 };
 
 }  // namespace pe::behaviour

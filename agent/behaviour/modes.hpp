@@ -35,6 +35,7 @@ struct BehaviourOutput {
   std::optional<Vec2> goal;              // the planner's goal; absent: keep still / no goal yet
   bool flee = false;                     // the planner should reward an immediate turn
   bool random_walk = false;              // reactive wandering overrides the path
+  bool hold = false;                     // a deliberate stop (not a stall): waiting in hiding
   std::optional<Prediction> prediction;  // the pursuer's prediction (point, pattern), telemetry
 };
 

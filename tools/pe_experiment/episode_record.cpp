@@ -1,10 +1,13 @@
 #include "tools/pe_experiment/episode_record.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
+
+#include "common/stall_meter.hpp"
 
 namespace pe::experiment {
 namespace {
@@ -49,20 +52,60 @@ void ReadTruthCsv(const std::string& path, const std::string& pursuer_id,
   std::string line;
   if (!std::getline(in, line)) return;
   const std::vector<std::string> header = SplitCsv(line);
-  int t_col = -1, px = -1, ex = -1;
+  int t_col = -1, px = -1, ex = -1, pb = -1, eb = -1;
   for (int i = 0; i < static_cast<int>(header.size()); ++i) {
     if (header[i] == "t_s") t_col = i;
     if (header[i] == pursuer_id + "_x_m") px = i;
     if (header[i] == evader_id + "_x_m") ex = i;
+    if (header[i] == pursuer_id + "_blocked") pb = i;
+    if (header[i] == evader_id + "_blocked") eb = i;
   }
   if (t_col < 0 || px < 0 || ex < 0) return;
+  const int last_col = std::max({px + 1, ex + 1, pb, eb});
   while (std::getline(in, line)) {
     const std::vector<std::string> c = SplitCsv(line);
-    if (static_cast<int>(c.size()) <= std::max(px, ex) + 1) continue;
+    if (static_cast<int>(c.size()) <= last_col) continue;
     const double t = std::stod(c[t_col]);
     record.pursuer_path.push_back({t, Vec2(std::stod(c[px]), std::stod(c[px + 1]))});
     record.evader_path.push_back({t, Vec2(std::stod(c[ex]), std::stod(c[ex + 1]))});
+    if (pb >= 0) record.pursuer_blocked.push_back(c[pb] == "1");
+    if (eb >= 0) record.evader_blocked.push_back(c[eb] == "1");
   }
+}
+
+namespace {
+
+bool InHold(const std::vector<std::pair<double, double>>& holds, double t_s) {
+  // Sensor time stamps the frame a command answers; truth is one tick later: half a tick slack.
+  constexpr double kSlackS = 0.03;
+  for (const auto& [from, to] : holds) {
+    if (t_s >= from - kSlackS && t_s <= to + kSlackS) return true;
+  }
+  return false;
+}
+
+MotionFigures Motion(const std::vector<TimedPoint>& path, const std::vector<bool>& blocked,
+                     const AgentAccount& account, double top_speed_mps) {
+  MotionFigures m;
+  StallMeter meter(top_speed_mps);
+  // Row 0 is the start pose (tick -1); the ticks follow.
+  for (std::size_t i = 1; i < path.size(); ++i) {
+    meter.Add(path[i].t_s, path[i].p, InHold(account.holds_s, path[i].t_s));
+    ++m.ticks;
+    if (i < blocked.size() && blocked[i]) ++m.blocked_ticks;
+  }
+  m.stalled_s = meter.stalled_s();
+  return m;
+}
+
+}  // namespace
+
+void ComputeMotion(double pursuer_top_speed_mps, double evader_top_speed_mps,
+                   EpisodeRecord& record) {
+  record.pursuer_motion =
+      Motion(record.pursuer_path, record.pursuer_blocked, record.pursuer, pursuer_top_speed_mps);
+  record.evader_motion =
+      Motion(record.evader_path, record.evader_blocked, record.evader, evader_top_speed_mps);
 }
 
 AgentAccount ReadAgentSummary(const std::string& path) {
@@ -79,6 +122,11 @@ AgentAccount ReadAgentSummary(const std::string& path) {
     for (const auto& [mode, s] : j["mode_time_s"].items()) a.mode_time_s[mode] = s.get<double>();
   }
   a.first_sighting_s = j.value("first_sighting_s", -1.0);
+  a.stuck_firings = j.value("stuck_firings", 0);
+  if (j.contains("holds_s")) {
+    for (const auto& h : j["holds_s"])
+      a.holds_s.emplace_back(h[0].get<double>(), h[1].get<double>());
+  }
   if (j.contains("predictions")) {
     for (const auto& p : j["predictions"]) {
       a.predictions.push_back({p.value("t_s", 0.0), p.value("target_t_s", 0.0),

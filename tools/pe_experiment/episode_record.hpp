@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/geometry.hpp"
@@ -26,6 +27,16 @@ struct AgentAccount {
     Vec2 p = Vec2::Zero();
   };
   std::vector<Prediction> predictions;
+  int stuck_firings = 0;                           // the stuck detector's firings
+  std::vector<std::pair<double, double>> holds_s;  // declared holds [from, to], sensor time
+};
+
+// How a robot moved, from ground truth (#14): stalled time (common/stall_meter.hpp, declared
+// holds left out), ticks whose last substep was refused, and ticks seen.
+struct MotionFigures {
+  double stalled_s = 0.0;
+  int blocked_ticks = 0;
+  int ticks = 0;
 };
 
 struct EpisodeRecord {
@@ -40,6 +51,10 @@ struct EpisodeRecord {
   double pursuer_evader_distance_in = 0.0;
   std::vector<TimedPoint> pursuer_path;
   std::vector<TimedPoint> evader_path;
+  std::vector<bool> pursuer_blocked;  // per truth row, when truth.csv has the column
+  std::vector<bool> evader_blocked;
+  MotionFigures pursuer_motion;  // filled by ComputeMotion
+  MotionFigures evader_motion;
   AgentAccount pursuer;
   AgentAccount evader;
 
@@ -48,6 +63,10 @@ struct EpisodeRecord {
   double MeanPredictionErrorIn() const;
 };
 
+// Fills pursuer_motion and evader_motion from the paths, the blocked flags and each agent's holds;
+// top speeds are the robots' maximum wheel speeds [m/s].
+void ComputeMotion(double pursuer_top_speed_mps, double evader_top_speed_mps,
+                   EpisodeRecord& record);
 // Reads pe_sim's truth CSV: pursuer and evader paths (the first robot of each role).
 void ReadTruthCsv(const std::string& path, const std::string& pursuer_id,
                   const std::string& evader_id, EpisodeRecord& record);

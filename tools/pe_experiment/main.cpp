@@ -1,7 +1,7 @@
-// pe_experiment [EXPERIMENT.yaml] [-j N] [--out DIR] [--episodes N] [--no-prediction] ...
-// Plays scenarios x episodes, each a real episode (pe_sim + two pe_agent processes over LCM in
-// lockstep, on an LCM URL of its own), in parallel, and writes Table I, Fig. 5, Fig. 6 and
-// episodes.csv into the output folder.
+// pe_experiment [EXPERIMENT.yaml] [-j N] [--out DIR] [--episodes N] [--first-seed S]
+// [--no-prediction] ... Plays scenarios x episodes, each a real episode (pe_sim + two pe_agent
+// processes over LCM in lockstep, on an LCM URL of its own), in parallel, and writes Table I, Fig.
+// 5, Fig. 6 and episodes.csv into the output folder.
 
 #include <signal.h>
 #include <unistd.h>
@@ -64,6 +64,9 @@ EpisodeRecord PlayEpisode(const pe::experiment::ExperimentConfig& config, const 
   pe::experiment::ReadTruthCsv(request.work_dir + "/truth.csv", pid, eid, rec);
   rec.pursuer = pe::experiment::ReadAgentSummary(request.work_dir + "/summary_" + pid + ".json");
   rec.evader = pe::experiment::ReadAgentSummary(request.work_dir + "/summary_" + eid + ".json");
+  pe::experiment::ComputeMotion(scenario.robots[scenario.pursuer_index()].max_wheel_speed_mps,
+                                scenario.robots[scenario.first_evader_index()].max_wheel_speed_mps,
+                                rec);
   if (r.finished) fs::remove_all(request.work_dir);  // a failed episode keeps its output
   return rec;
 }
@@ -85,6 +88,7 @@ int main(int argc, char** argv) {
   std::string out_dir = "out/experiment";
   int jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   int episodes = 0;
+  std::int64_t first_seed = -1;
   bool no_prediction = false, no_smart_seeding = false, no_flee = false;
   app.add_option("experiment", experiment_path, "Experiment YAML file")->capture_default_str();
   app.add_option("-j,--jobs", jobs, "Episodes in parallel")
@@ -93,6 +97,10 @@ int main(int argc, char** argv) {
   app.add_option("--out", out_dir, "Output folder")->capture_default_str();
   app.add_option("--episodes", episodes, "Episodes per scenario (default: the file's)")
       ->check(CLI::Range(1, 100000));
+  app.add_option("--first-seed", first_seed,
+                 "First episode seed (default: the file's); the held-out range is "
+                 "maps/experiments/README.md's")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 30));
   app.add_flag("--no-prediction", no_prediction, "Ablation: the pursuer does not predict");
   app.add_flag("--no-smart-seeding", no_smart_seeding, "Ablation: no seeding at the last sighting");
   app.add_flag("--no-flee", no_flee, "Ablation: the evader never flees");
@@ -106,6 +114,7 @@ int main(int argc, char** argv) {
   try {
     pe::experiment::ExperimentConfig config = pe::experiment::LoadExperimentConfig(experiment_path);
     if (episodes > 0) config.episodes = episodes;
+    if (first_seed >= 0) config.first_seed = first_seed;
     if (no_prediction) config.prediction = false;
     if (no_smart_seeding) config.smart_seeding = false;
     if (no_flee) config.flee = false;

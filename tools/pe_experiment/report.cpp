@@ -80,6 +80,50 @@ ScenarioSummary Summarise(const ScenarioEntry& entry, const std::vector<EpisodeR
   return s;
 }
 
+// #14's navigation figures of one role over a scenario's finished episodes: shares of the
+// episodes' summed time (random walk, stalled) and ticks (blocked), firings per episode.
+struct MotionSummary {
+  double random_walk_share = 0.0;
+  double stalled_share = 0.0;
+  double blocked_share = 0.0;
+  double firings_per_episode = 0.0;
+};
+
+MotionSummary SummariseMotion(const std::string& scenario,
+                              const std::vector<EpisodeRecord>& records, bool pursuer) {
+  MotionSummary m;
+  double time_s = 0.0, walk_s = 0.0, stalled_s = 0.0;
+  long ticks = 0, blocked = 0, firings = 0;
+  int n = 0;
+  for (const EpisodeRecord& r : records) {
+    if (r.scenario != scenario || r.outcome == "aborted" || r.outcome == "failed") continue;
+    const AgentAccount& a = pursuer ? r.pursuer : r.evader;
+    const MotionFigures& f = pursuer ? r.pursuer_motion : r.evader_motion;
+    ++n;
+    time_s += r.sim_time_s;
+    const auto it = a.mode_time_s.find("random_walk");
+    walk_s += it == a.mode_time_s.end() ? 0.0 : it->second;
+    stalled_s += f.stalled_s;
+    ticks += f.ticks;
+    blocked += f.blocked_ticks;
+    firings += a.stuck_firings;
+  }
+  if (time_s > 0.0) {
+    m.random_walk_share = walk_s / time_s;
+    m.stalled_share = stalled_s / time_s;
+  }
+  if (ticks > 0) m.blocked_share = static_cast<double>(blocked) / ticks;
+  if (n > 0) m.firings_per_episode = static_cast<double>(firings) / n;
+  return m;
+}
+
+nlohmann::json MotionJson(const MotionSummary& m) {
+  return {{"random_walk_share", m.random_walk_share},
+          {"stalled_share", m.stalled_share},
+          {"blocked_share", m.blocked_share},
+          {"stuck_firings_per_episode", m.firings_per_episode}};
+}
+
 std::string CountCi(int count, const Interval& rate) {
   return std::to_string(count) + " [" + Num(rate.low * rate.n, 1) + ", " +
          Num(rate.high * rate.n, 1) + "]";
@@ -113,7 +157,8 @@ void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::stri
   for (const auto& m : pursuer_modes) out << ",pursuer_" << m << "_s";
   for (const auto& m : evader_modes) out << ",evader_" << m << "_s";
   out << ",pursuer_first_sighting_s,evader_first_sighting_s,pursuer_mean_prediction_error_in,"
-         "reason\n";
+         "ticks,pursuer_stalled_s,evader_stalled_s,pursuer_blocked_ticks,evader_blocked_ticks,"
+         "pursuer_stuck_firings,evader_stuck_firings,reason\n";
   for (const EpisodeRecord& r : records) {
     out << r.scenario << "," << r.seed << "," << r.outcome << "," << Num(r.sim_time_s) << ","
         << Num(r.evader_goal_distance_in) << "," << Num(r.pursuer_evader_distance_in);
@@ -130,7 +175,10 @@ void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::stri
       if (ch == ',' || ch == '\n' || ch == '"') ch = ' ';
     }
     out << "," << Num(r.pursuer.first_sighting_s) << "," << Num(r.evader.first_sighting_s) << ","
-        << Num(r.MeanPredictionErrorIn()) << "," << reason << "\n";
+        << Num(r.MeanPredictionErrorIn()) << "," << r.pursuer_motion.ticks << ","
+        << Num(r.pursuer_motion.stalled_s) << "," << Num(r.evader_motion.stalled_s) << ","
+        << r.pursuer_motion.blocked_ticks << "," << r.evader_motion.blocked_ticks << ","
+        << r.pursuer.stuck_firings << "," << r.evader.stuck_firings << "," << reason << "\n";
   }
 }
 
@@ -157,6 +205,20 @@ std::string WriteTable1(const ExperimentConfig& config, const std::vector<Episod
        << " | " << MeanCi(s.time_s, 2) << " | " << MeanCi(s.evader_goal_all_in) << " | "
        << MeanCi(s.evader_goal_lost_in) << " | " << MeanCi(s.pursuer_evader_all_in) << " | "
        << MeanCi(s.pursuer_evader_lost_in) << " |\n";
+  }
+  md << "\nNavigation (#14; from ground truth; targets: random walk <= 5 %, stalled <= 3 % of "
+        "each agent's time, blocked <= 1 % of ticks):\n\n";
+  md << "| Scen | Pursuer random walk | Pursuer stalled | Pursuer blocked | Pursuer stuck "
+        "firings / episode | Evader random walk | Evader stalled | Evader blocked | Evader stuck "
+        "firings / episode |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const MotionSummary p = SummariseMotion(rows[i].name, records, true);
+    const MotionSummary e = SummariseMotion(rows[i].name, records, false);
+    md << "| " << i + 1 << " " << rows[i].name << " | " << Num(100 * p.random_walk_share, 1)
+       << " % | " << Num(100 * p.stalled_share, 1) << " % | " << Num(100 * p.blocked_share, 2)
+       << " % | " << Num(p.firings_per_episode, 2) << " | " << Num(100 * e.random_walk_share, 1)
+       << " % | " << Num(100 * e.stalled_share, 1) << " % | " << Num(100 * e.blocked_share, 2)
+       << " % | " << Num(e.firings_per_episode, 2) << " |\n";
   }
   md << "\nThe paper's Table I (50 episodes each, no intervals given):\n\n";
   md << "| Scen | Pursuer speed advantage | Evader wins | Pursuer wins | Avg time (s) | Evader "
@@ -213,7 +275,9 @@ std::string WriteTable1(const ExperimentConfig& config, const std::vector<Episod
          {"evader_goal_all_in", IntervalJson(s.evader_goal_all_in)},
          {"evader_goal_lost_in", IntervalJson(s.evader_goal_lost_in)},
          {"pursuer_evader_all_in", IntervalJson(s.pursuer_evader_all_in)},
-         {"pursuer_evader_lost_in", IntervalJson(s.pursuer_evader_lost_in)}});
+         {"pursuer_evader_lost_in", IntervalJson(s.pursuer_evader_lost_in)},
+         {"pursuer_motion", MotionJson(SummariseMotion(s.name, records, true))},
+         {"evader_motion", MotionJson(SummariseMotion(s.name, records, false))}});
   }
   for (const PaperRow& p : kPaperTable) {
     json["paper"].push_back({{"pursuer_speed_advantage_pct", p.advantage_pct},

@@ -1,0 +1,65 @@
+#include "agent/motion_account.hpp"
+
+#include <cmath>
+
+namespace pe::agent {
+namespace {
+
+// The summary keeps this many firings with their circumstances (a trapped robot can fire every
+// few seconds of a long real-time run).
+constexpr std::size_t kMaxFirings = 1000;
+
+}  // namespace
+
+MotionAccount::MotionAccount(double top_speed_mps, double window_s)
+    : stall_(top_speed_mps), window_s_(window_s) {}
+
+StuckFiring MotionAccount::Describe(const AgentState& state) const {
+  StuckFiring f;
+  f.t_s = state.now_s;
+  f.position = state.pose.position();
+  f.mode = state.behaviour.mode;
+  if (!recent_.empty()) {
+    double avoiding = 0, guarded = 0, spinning = 0, infeasible = 0;
+    for (const Tick& t : recent_) {
+      avoiding += t.avoiding;
+      guarded += t.guarded;
+      spinning += t.spinning;
+      infeasible += t.infeasible;
+    }
+    const double n = static_cast<double>(recent_.size());
+    f.avoidance_share = avoiding / n;
+    f.guard_share = guarded / n;
+    f.spin_share = spinning / n;
+    f.infeasible_share = infeasible / n;
+  }
+  if (state.behaviour.goal) {
+    f.has_goal = true;
+    f.goal_distance_m = (*state.behaviour.goal - state.pose.position()).norm();
+  }
+  return f;
+}
+
+void MotionAccount::Update(const AgentState& state) {
+  const double now_s = state.now_s;
+  const WheelSpeeds& w = state.wheels;
+  const bool spinning = std::abs(w.left + w.right) < 0.1 * (std::abs(w.left) + std::abs(w.right));
+  recent_.push_back({now_s, state.avoidance_active, state.body_guard_active,
+                     spinning && std::abs(w.left) + std::abs(w.right) > 0.05,
+                     state.path && !state.path->feasible});
+  while (!recent_.empty() && now_s - recent_.front().t_s > window_s_) recent_.pop_front();
+  if (state.stuck && !was_stuck_) {
+    ++stuck_firings_;
+    if (firings_.size() < kMaxFirings) firings_.push_back(Describe(state));
+  }
+  was_stuck_ = state.stuck;
+  const bool holding = state.behaviour.hold;
+  if (holding) {
+    if (!was_holding_) holds_.emplace_back(now_s, now_s);
+    holds_.back().second = now_s;
+  }
+  was_holding_ = holding;
+  stall_.Add(now_s, state.pose.position(), holding);
+}
+
+}  // namespace pe::agent
