@@ -1,7 +1,8 @@
 #pragma once
 // pe_sim --truth-out FILE: the ground-truth paths as CSV, for tools that do not read LCM logs
 // (pe_experiment). One row at t = 0 (the starts) and one per TRUTH message:
-//   tick,t_s,<ID>_x_m,<ID>_y_m,<ID>_theta_rad,... (robots in scenario order)
+//   tick,t_s,<ID>_x_m,<ID>_y_m,<ID>_theta_rad,<ID>_blocked,... (robots in scenario order;
+//   blocked: 1 when the tick's last substep was refused)
 // Implemented as a bus decorator so that the clocks need not know about it.
 
 #include <fstream>

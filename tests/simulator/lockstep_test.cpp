@@ -276,7 +276,7 @@ TEST(Lockstep, StartupHandshakeWaitsForLateAgents) {
   std::vector<std::string> lines;
   while (std::getline(in, line)) lines.push_back(line);
   ASSERT_EQ(lines.size(), 22u);
-  EXPECT_EQ(lines[0].rfind("tick,t_s,P1_x_m,P1_y_m,P1_theta_rad,E1_x_m,E1_y_m", 0), 0u);
+  EXPECT_EQ(lines[0].rfind("tick,t_s,P1_x_m,P1_y_m,P1_theta_rad,P1_blocked,E1_x_m,E1_y_m", 0), 0u);
   EXPECT_EQ(lines[21].rfind("19,1,", 0), 0u) << lines[21];
 }
 
