@@ -18,7 +18,9 @@ add_library(pe_agent_core STATIC
   scheduler.cpp
   watchdog.cpp
   policies/policy.cpp
+  reactive/body_guard.cpp
   reactive/obstacle_avoidance.cpp
+  reactive/random_walk.cpp
   reactive/pure_pursuit.cpp
   tasks/behaviour_task.cpp
   tasks/mapping_task.cpp

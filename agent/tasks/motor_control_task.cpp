@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "agent/reactive/body_guard.hpp"
 #include "agent/reactive/obstacle_avoidance.hpp"
 #include "agent/reactive/pure_pursuit.hpp"
 #include "agent/state.hpp"
@@ -13,21 +14,6 @@
 namespace pe::agent {
 namespace {
 
-// The random walk holds a heading for 1-3 s of sensor time, then draws a new one.
-constexpr double kWalkMinHoldS = 1.0;
-constexpr double kWalkMaxHoldS = 3.0;
-// ... after backing off along the robot's own trail for this far (or this long at most), at this
-// share of full speed. The trail is where the robot came from, so it is free: a robot wedged in a
-// dead end too narrow to turn in gets out the way it came in.
-constexpr double kWalkBackUpM = 24.0 * kMetresPerInch;
-constexpr double kWalkBackUpMaxS = 2.5;
-constexpr double kWalkBackUpSpeed = 0.5;
-constexpr double kWalkBackUpReachedM = 1.0 * kMetresPerInch;
-// Without a trail (just started), back off straight for this long.
-constexpr double kWalkBackUpBlindS = 0.75;
-// The trail keeps a point every 2 in, enough for the back-up distance and some.
-constexpr double kTrailSpacingM = 2.0 * kMetresPerInch;
-constexpr std::size_t kTrailPoints = 40;
 // Seed offset so that the motor task's stream differs from other seeded parts.
 constexpr std::uint64_t kSeedSalt = 0x6d6f746f72ULL;
 
@@ -40,84 +26,10 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
       lookahead_m_(config.control.lookahead_m),
       max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
-      rng_(config.seed ^ kSeedSalt) {}
-
-void MotorControlTask::RecordTrail(const Vec2& position) {
-  if (!trail_.empty() && (position - trail_.back()).norm() < kTrailSpacingM) return;
-  trail_.push_back(position);
-  if (trail_.size() > kTrailPoints) trail_.pop_front();
-}
-
-std::optional<Vec2> MotorControlTask::TrailPointBack(const Vec2& position,
-                                                     double distance_m) const {
-  double walked = 0.0;
-  Vec2 from = position;
-  for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
-    walked += (*it - from).norm();
-    from = *it;
-    if (walked >= distance_m) return *it;
-  }
-  return std::nullopt;
-}
-
-Twist MotorControlTask::RandomWalk(const AgentState& state) {
-  const double v_back = kWalkBackUpSpeed * geometry_.max_wheel_speed_mps;
-  if (walk_change_s_ < 0.0) {
-    // A fresh walk starts by backing off: a robot wedged apex-first against a wall end can
-    // neither turn in place nor go forward without touching it.
-    back_up_to_ = TrailPointBack(state.pose.position(), kWalkBackUpM);
-    walk_change_s_ = state.now_s + (back_up_to_ ? kWalkBackUpMaxS : kWalkBackUpBlindS);
-    walk_heading_rad_ = state.pose.theta;
-    backing_up_ = true;
-  }
-  if (backing_up_ && state.now_s < walk_change_s_) {
-    if (!back_up_to_) return {-v_back, 0.0};
-    // Reverse pure pursuit: the arc through the robot, tangent to its heading, that ends at the
-    // trail point; driven backwards its curvature is 2 y / d^2 in the robot's frame.
-    const Vec2 to = *back_up_to_ - state.pose.position();
-    const double d2 = to.squaredNorm();
-    if (d2 > kWalkBackUpReachedM * kWalkBackUpReachedM) {
-      const double c = std::cos(state.pose.theta), s = std::sin(state.pose.theta);
-      const double x = c * to.x() + s * to.y();
-      const double y = -s * to.x() + c * to.y();
-      const double w_max = 2.0 * geometry_.max_wheel_speed_mps / geometry_.wheel_base_m;
-      const double omega = x < 0.0 ? std::clamp(-v_back * 2.0 * y / d2, -w_max, w_max) : 0.0;
-      return {-v_back, omega};
-    }
-  }
-  backing_up_ = false;
-  if (state.now_s >= walk_change_s_) {
-    std::uniform_real_distribution<double> turn(-kPi, kPi);
-    std::uniform_real_distribution<double> hold(kWalkMinHoldS, kWalkMaxHoldS);
-    walk_heading_rad_ = WrapAngle(state.pose.theta + turn(rng_));
-    walk_change_s_ = state.now_s + hold(rng_);
-  }
-  return SteerToHeading(state.pose, walk_heading_rad_, geometry_);
-}
-
-WheelSpeeds MotorControlTask::GuardBody(const AgentState& state, const WheelSpeeds& wheels) const {
-  if (state.belief.cells().empty()) return wheels;
-  const auto hits = [&](const Twist& t) {
-    // One period ahead, straight-line approximation of the arc (a few cm at most).
-    const Pose2 next{state.pose.x + t.v_mps * std::cos(state.pose.theta) * period_s_,
-                     state.pose.y + t.v_mps * std::sin(state.pose.theta) * period_s_,
-                     state.pose.theta + t.omega_rps * period_s_};
-    return TriangleHitsOccupied(state.belief, TriangleVertices(next, footprint_));
-  };
-  const Twist t = WheelsToTwist(wheels, geometry_);
-  if (!hits(t) || TriangleHitsOccupied(state.belief, TriangleVertices(state.pose, footprint_))) {
-    return wheels;
-  }
-  // The sweep would put a corner of the body (which the front range sensors do not watch) into a
-  // known obstacle, and the whole move would be refused: keep the part that is free.
-  if (const Twist straight{t.v_mps, 0.0}; !hits(straight))
-    return TwistToWheels(straight, geometry_);
-  if (const Twist spin{0.0, t.omega_rps}; !hits(spin)) return TwistToWheels(spin, geometry_);
-  return wheels;
-}
+      walk_(geometry_, config.seed ^ kSeedSalt) {}
 
 void MotorControlTask::Run(AgentState& state) {
-  RecordTrail(state.pose.position());
+  walk_.RecordTrail(state.pose.position());
   const BehaviourDecision& b = state.behaviour;
   WheelSpeeds desired;
   std::optional<WheelSpeeds> intent;  // path following before the slew limit
@@ -125,7 +37,7 @@ void MotorControlTask::Run(AgentState& state) {
   if (b.open_loop) {
     desired = ClampKeepTurn(*b.open_loop);
   } else if (b.random_walk) {
-    desired = TwistToWheels(RandomWalk(state), geometry_);
+    desired = TwistToWheels(walk_.Step(state.pose, state.now_s), geometry_);
   } else if ((state.path && !state.path->knots.empty()) || b.goal) {
     Twist t = state.path && !state.path->knots.empty()
                   ? PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_)
@@ -146,17 +58,19 @@ void MotorControlTask::Run(AgentState& state) {
     desired = TwistToWheels(t, geometry_);
     following = true;
   }
-  if (!b.random_walk) walk_change_s_ = -1.0;  // a new walk starts with a fresh heading
+  if (!b.random_walk) walk_.Reset();  // a new walk starts with a fresh heading
 
   WheelSpeeds out = desired;
   state.avoidance_active = false;
   // Backing off is a reverse move: the front range sensors say nothing about it.
-  if (b.avoid_obstacles && !(b.random_walk && backing_up_)) {
+  if (b.avoid_obstacles && !(b.random_walk && walk_.backing_up())) {
     const AvoidanceResult r = AvoidObstacles(state.frame.ranges, desired, geometry_, period_s_);
     out = r.wheels;
     state.avoidance_active = r.overridden;
   }
-  const WheelSpeeds guarded = b.open_loop ? out : GuardBody(state, out);
+  const WheelSpeeds guarded =
+      b.open_loop ? out
+                  : GuardBody(state.belief, state.pose, footprint_, geometry_, period_s_, out);
   state.body_guard_active = !(guarded == out);
   out = guarded;
   state.wheels = out;
