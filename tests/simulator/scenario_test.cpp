@@ -4,7 +4,9 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
@@ -176,26 +178,40 @@ TEST(ShippedFiles, EveryMapAndScenarioLoads) {
   EXPECT_GE(scenarios, 4);
 }
 
-TEST(ShippedFiles, ArenaHasHiddenStartsAndAReachableGoal) {
-  const MapData m = LoadMap(test::SourcePath("maps/arena.yaml"));
-  const Scenario s = LoadScenario(test::SourcePath("maps/scenarios/arena_0pct.yaml"));
+// The generator's layout with the starts and goal of a shipped scenario.
+mapgen::Layout LayoutOf(const Scenario& s) {
   mapgen::Layout layout;
   layout.pursuer_start = s.robots[static_cast<std::size_t>(s.pursuer_index())].start;
   layout.evader_start = s.robots[static_cast<std::size_t>(s.first_evader_index())].start;
   layout.goal = s.goal.position;
+  return layout;
+}
+
+TEST(ShippedFiles, ArenaHasHiddenStartsAndAReachableGoal) {
+  const MapData m = LoadMap(test::SourcePath("maps/arena.yaml"));
+  const mapgen::Layout layout =
+      LayoutOf(LoadScenario(test::SourcePath("maps/scenarios/arena_0pct.yaml")));
   EXPECT_TRUE(mapgen::StartsHidden(m.picture_bgr, layout));
   EXPECT_TRUE(mapgen::GoalReachable(m.picture_bgr, layout));
+  // A fact about the shipped arena (drawn before the centre check, and kept as it is): the
+  // evader's shortest path goes up the right wall and along the top, 248.5 in from the centre at
+  // its closest, so the map does not meet the paper's premise of a meeting in the centre.
+  EXPECT_NEAR(mapgen::CentreApproachM(m.picture_bgr, layout) / kMetresPerInch, 248.5, 0.1);
+  EXPECT_FALSE(mapgen::PassesCentre(m.picture_bgr, layout));
   // The speeds of the paper's three scenarios.
-  for (const auto& [file, inches] : {std::pair{"arena_0pct.yaml", 30.0},
-                                     {"arena_10pct.yaml", 33.0},
-                                     {"arena_20pct.yaml", 36.0}}) {
-    const Scenario sc = LoadScenario(test::SourcePath(std::string("maps/scenarios/") + file));
-    EXPECT_NEAR(sc.robots[static_cast<std::size_t>(sc.pursuer_index())].max_wheel_speed_mps,
-                inches * kMetresPerInch, 1e-9)
-        << file;
-    EXPECT_NEAR(sc.robots[static_cast<std::size_t>(sc.first_evader_index())].max_wheel_speed_mps,
-                30.0 * kMetresPerInch, 1e-9)
-        << file;
+  for (const char* arena : {"arena"}) {
+    for (const auto& [pct, inches] :
+         {std::pair{"0pct", 30.0}, std::pair{"10pct", 33.0}, std::pair{"20pct", 36.0}}) {
+      const std::string file = std::string(arena) + "_" + pct + ".yaml";
+      const Scenario sc = LoadScenario(test::SourcePath("maps/scenarios/" + file));
+      EXPECT_NEAR(sc.robots[static_cast<std::size_t>(sc.pursuer_index())].max_wheel_speed_mps,
+                  inches * kMetresPerInch, 1e-9)
+          << file;
+      EXPECT_NEAR(sc.robots[static_cast<std::size_t>(sc.first_evader_index())].max_wheel_speed_mps,
+                  30.0 * kMetresPerInch, 1e-9)
+          << file;
+      EXPECT_EQ(sc.map_path, test::SourcePath("maps/" + std::string(arena) + ".yaml")) << file;
+    }
   }
 }
 
@@ -206,10 +222,58 @@ TEST(MapGen, SameSeedSamePictureAndTheChecksHold) {
   EXPECT_EQ(cv::norm(a.picture_bgr, b.picture_bgr, cv::NORM_L1), 0.0);
   EXPECT_TRUE(mapgen::StartsHidden(a.picture_bgr, layout));
   EXPECT_TRUE(mapgen::GoalReachable(a.picture_bgr, layout));
+  EXPECT_TRUE(mapgen::PassesCentre(a.picture_bgr, layout));
   // A wall across the whole map makes the goal unreachable.
   cv::Mat blocked = a.picture_bgr.clone();
   blocked.row(300).setTo(cv::Scalar(0, 0, 0));
   EXPECT_FALSE(mapgen::GoalReachable(blocked, layout));
+}
+
+// White picture of the layout's size with the generator's 2 px outer wall.
+cv::Mat WalledPicture(const mapgen::Layout& layout) {
+  cv::Mat pic(layout.size_px, layout.size_px, CV_8UC3, cv::Scalar(255, 255, 255));
+  cv::rectangle(pic, cv::Rect(0, 0, layout.size_px, layout.size_px), cv::Scalar(0, 0, 0), 2);
+  return pic;
+}
+
+TEST(MapGen, CentreCheckFailsWhenTheOnlyRouteHugsTheEdge) {
+  const mapgen::Layout layout;
+  cv::Mat pic = WalledPicture(layout);
+  // A block over the middle leaves only a ring along the walls, 200 in or more from the centre.
+  cv::rectangle(pic, cv::Rect(100, 100, 400, 400), cv::Scalar(0, 0, 0), cv::FILLED);
+  ASSERT_TRUE(mapgen::GoalReachable(pic, layout));
+  EXPECT_GT(mapgen::CentreApproachM(pic, layout), 200.0 * kMetresPerInch);
+  EXPECT_FALSE(mapgen::PassesCentre(pic, layout));
+}
+
+TEST(MapGen, CentreCheckPassesThroughAGapAtTheCentre) {
+  const mapgen::Layout layout;
+  cv::Mat pic = WalledPicture(layout);
+  // A wall from top to bottom between the evader and its goal, open only at rows 270..329.
+  cv::rectangle(pic, cv::Rect(295, 0, 10, 270), cv::Scalar(0, 0, 0), cv::FILLED);
+  cv::rectangle(pic, cv::Rect(295, 330, 10, 270), cv::Scalar(0, 0, 0), cv::FILLED);
+  ASSERT_TRUE(mapgen::GoalReachable(pic, layout));
+  EXPECT_LT(mapgen::CentreApproachM(pic, layout), 30.0 * kMetresPerInch);
+  EXPECT_TRUE(mapgen::PassesCentre(pic, layout));
+}
+
+TEST(MapGen, CentreApproachIsTheHandComputedDistance) {
+  mapgen::Layout layout;
+  const cv::Mat pic = WalledPicture(layout);
+  // Start and goal in grid row 400 of an empty map: the shortest path is that row (any diagonal
+  // step costs more). Its cells nearest the centre (300, 300) in have their centres at
+  // (299.5, 400.5) and (300.5, 400.5) in, hypot(0.5, 100.5) in away.
+  layout.evader_start = {500.5 * kMetresPerInch, 400.5 * kMetresPerInch, 0.0};
+  layout.goal = {100.5 * kMetresPerInch, 400.5 * kMetresPerInch};
+  EXPECT_NEAR(mapgen::CentreApproachM(pic, layout), std::hypot(0.5, 100.5) * kMetresPerInch, 1e-9);
+  EXPECT_FALSE(mapgen::PassesCentre(pic, layout));
+  layout.centre_radius_m = 101.0 * kMetresPerInch;
+  EXPECT_TRUE(mapgen::PassesCentre(pic, layout));
+  // No path at all: no approach.
+  cv::Mat walled = pic.clone();
+  walled.col(300).setTo(cv::Scalar(0, 0, 0));
+  EXPECT_EQ(mapgen::CentreApproachM(walled, layout), std::numeric_limits<double>::infinity());
+  EXPECT_FALSE(mapgen::PassesCentre(walled, layout));
 }
 
 }  // namespace

@@ -39,7 +39,10 @@ int main(int argc, char** argv) {
     if (!yaml) throw pe::InputError("--out: cannot write " + base.string() + ".yaml");
     yaml << pe::mapgen::MapYaml(base.filename().string() + ".png", layout, k, g.seed_used);
     std::cout << "pe_mapgen: wrote " << png << " and " << base.string() << ".yaml (seed "
-              << g.seed_used << ", " << g.attempts << " attempt(s))\n";
+              << g.seed_used << ", " << g.attempts << " attempt(s); the evader's shortest path "
+              << "comes within "
+              << pe::mapgen::CentreApproachM(g.picture_bgr, layout) / pe::kMetresPerInch
+              << " in of the centre)\n";
     return 0;
   } catch (const pe::InputError& e) {
     std::cerr << "pe_mapgen: " << e.what() << "\n";

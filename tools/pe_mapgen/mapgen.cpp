@@ -1,7 +1,11 @@
 #include "tools/pe_mapgen/mapgen.hpp"
 
-#include <deque>
+#include <algorithm>
+#include <functional>
+#include <limits>
+#include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <queue>
 #include <random>
 #include <sstream>
 #include <stdexcept>
@@ -201,45 +205,107 @@ cv::Mat Draw(Kind kind, std::uint64_t seed, const Layout& l) {
   return pic;
 }
 
+// The true map with its obstacles (and the border) grown by the robot's circumradius: a centroid on
+// a free cell keeps the whole footprint clear with any heading, so a centroid path here is a
+// sufficient condition for a drivable one.
+class InflatedMap {
+ public:
+  InflatedMap(const cv::Mat& pic, const Layout& l) : grid_(Classify(pic, l)) {
+    const int w = grid_.width();
+    const int h = grid_.height();
+    cv::Mat1b occ(h, w, static_cast<unsigned char>(0));
+    for (int y = 0; y < h; ++y) {
+      for (int x = 0; x < w; ++x) occ(y, x) = grid_.At(x, y) == Cell::kOccupied ? 255 : 0;
+    }
+    r_ = static_cast<int>(std::ceil(l.robot.circumradius_m() / l.resolution_m));
+    cv::dilate(occ, inflated_,
+               cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r_ + 1, 2 * r_ + 1)));
+  }
+
+  const OccupancyGrid& grid() const { return grid_; }
+
+  // Cells within r of the border are blocked too (out of bounds counts as occupied).
+  bool Blocked(int x, int y) const {
+    return x < r_ || y < r_ || x >= grid_.width() - r_ || y >= grid_.height() - r_ ||
+           inflated_(y, x) != 0;
+  }
+
+  // Shortest centroid path (cells, from `from` to `to`; empty when there is none): 8-connected
+  // Dijkstra with Euclidean step costs. A diagonal step needs both side cells free, so the path
+  // never cuts an inflated corner and reaches exactly what a 4-connected search reaches.
+  std::vector<CellIndex> ShortestPath(const Vec2& from, const Vec2& to) const {
+    const CellIndex s = grid_.WorldToCell(from);
+    const CellIndex g = grid_.WorldToCell(to);
+    if (Blocked(s.x, s.y) || Blocked(g.x, g.y)) return {};
+    const std::size_t n = grid_.cells().size();
+    constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> parent(n, kNone);
+    using Entry = std::pair<double, std::size_t>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    const std::size_t start = grid_.Index(s.x, s.y);
+    const std::size_t goal = grid_.Index(g.x, g.y);
+    dist[start] = 0.0;
+    open.emplace(0.0, start);
+    const auto cell = [w = static_cast<std::size_t>(grid_.width())](std::size_t i) {
+      return CellIndex{static_cast<int>(i % w), static_cast<int>(i / w)};
+    };
+    while (!open.empty()) {
+      const auto [d, i] = open.top();
+      open.pop();
+      if (i == goal) break;
+      if (d > dist[i]) continue;  // a stale entry
+      const auto [x, y] = cell(i);
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const int nx = x + dx;
+          const int ny = y + dy;
+          if (!grid_.InBounds(nx, ny) || Blocked(nx, ny)) continue;
+          if (dx != 0 && dy != 0 && (Blocked(x + dx, y) || Blocked(x, y + dy))) continue;
+          const std::size_t j = grid_.Index(nx, ny);
+          const double nd = d + (dx != 0 && dy != 0 ? std::numbers::sqrt2 : 1.0);
+          if (nd >= dist[j]) continue;
+          dist[j] = nd;
+          parent[j] = i;
+          open.emplace(nd, j);
+        }
+      }
+    }
+    if (parent[goal] == kNone && goal != start) return {};
+    std::vector<CellIndex> path;
+    for (std::size_t i = goal; i != kNone; i = parent[i]) path.push_back(cell(i));
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
+ private:
+  OccupancyGrid grid_;
+  cv::Mat1b inflated_;
+  int r_ = 0;
+};
+
 }  // namespace
 
 bool GoalReachable(const cv::Mat& pic, const Layout& l) {
-  const OccupancyGrid grid = Classify(pic, l);
-  const int w = grid.width();
-  const int h = grid.height();
-  cv::Mat1b occ(h, w, static_cast<unsigned char>(0));
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) occ(y, x) = grid.At(x, y) == Cell::kOccupied ? 255 : 0;
+  const InflatedMap map(pic, l);
+  return !map.ShortestPath(l.evader_start.position(), l.goal).empty() &&
+         !map.ShortestPath(l.pursuer_start.position(), l.goal).empty();
+}
+
+double CentreApproachM(const cv::Mat& pic, const Layout& l) {
+  const InflatedMap map(pic, l);
+  const OccupancyGrid& grid = map.grid();
+  const Vec2 centre = grid.origin() + 0.5 * Vec2(grid.width_m(), grid.height_m());
+  double closest_m = std::numeric_limits<double>::infinity();
+  for (const CellIndex& c : map.ShortestPath(l.evader_start.position(), l.goal)) {
+    closest_m = std::min(closest_m, (grid.CellCenter(c) - centre).norm());
   }
-  const int r = static_cast<int>(std::ceil(l.robot.circumradius_m() / l.resolution_m));
-  cv::Mat1b inflated;
-  cv::dilate(occ, inflated,
-             cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
-  // Cells within r of the border are blocked too (out of bounds counts as occupied).
-  const auto blocked = [&](int x, int y) {
-    return x < r || y < r || x >= w - r || y >= h - r || inflated(y, x) != 0;
-  };
-  const CellIndex goal = grid.WorldToCell(l.goal);
-  const auto reach = [&](const Vec2& from) {
-    const CellIndex s = grid.WorldToCell(from);
-    if (blocked(s.x, s.y) || blocked(goal.x, goal.y)) return false;
-    std::vector<char> seen(static_cast<std::size_t>(w * h), 0);
-    std::deque<CellIndex> q{s};
-    seen[grid.Index(s.x, s.y)] = 1;
-    while (!q.empty()) {
-      const CellIndex c = q.front();
-      q.pop_front();
-      if (c == goal) return true;
-      const CellIndex next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
-      for (const CellIndex& nb : next) {
-        if (!grid.InBounds(nb) || blocked(nb.x, nb.y) || seen[grid.Index(nb.x, nb.y)]) continue;
-        seen[grid.Index(nb.x, nb.y)] = 1;
-        q.push_back(nb);
-      }
-    }
-    return false;
-  };
-  return reach(l.evader_start.position()) && reach(l.pursuer_start.position());
+  return closest_m;
+}
+
+bool PassesCentre(const cv::Mat& pic, const Layout& l) {
+  return CentreApproachM(pic, l) <= l.centre_radius_m;
 }
 
 bool StartsHidden(const cv::Mat& pic, const Layout& l) {
@@ -265,6 +331,7 @@ Generated Generate(Kind kind, std::uint64_t seed, const Layout& layout, int max_
     cv::Mat pic = Draw(kind, s, layout);
     if (!GoalReachable(pic, layout)) continue;
     if (kind == Kind::kArena && !StartsHidden(pic, layout)) continue;
+    if (kind == Kind::kArena && !PassesCentre(pic, layout)) continue;
     return {pic, s, a + 1};
   }
   throw std::runtime_error("no map passed the checks in " + std::to_string(max_attempts) +
