@@ -1,4 +1,4 @@
-pe_add_gtest(test_experiment_unit stats_test.cpp LIBS pe_experiment_lib)
+pe_add_gtest(test_experiment_unit stats_test.cpp experiment_config_test.cpp LIBS pe_experiment_lib)
 pe_add_gtest(test_experiment experiment_test.cpp
   LIBS pe_test_support nlohmann_json::nlohmann_json opencv::imgcodecs opencv::core
   LABELS integration TIMEOUT 900)

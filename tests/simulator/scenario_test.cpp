@@ -166,7 +166,7 @@ TEST(ShippedFiles, EveryMapAndScenarioLoads) {
     EXPECT_DOUBLE_EQ(m.grid.resolution_m(), kMetresPerInch) << e.path();
     ++maps;
   }
-  EXPECT_GE(maps, 2);
+  EXPECT_GE(maps, 3);  // arena, arena2, open
   int scenarios = 0;
   for (const auto& e : std::filesystem::directory_iterator(test::SourcePath("maps/scenarios"))) {
     if (e.path().extension() != ".yaml") continue;
@@ -175,7 +175,7 @@ TEST(ShippedFiles, EveryMapAndScenarioLoads) {
     EXPECT_NO_THROW(CheckScenarioOnMap(s, m.grid)) << e.path();
     ++scenarios;
   }
-  EXPECT_GE(scenarios, 4);
+  EXPECT_GE(scenarios, 7);  // arena_*, arena2_* (three each), open
 }
 
 // The generator's layout with the starts and goal of a shipped scenario.
@@ -198,8 +198,8 @@ TEST(ShippedFiles, ArenaHasHiddenStartsAndAReachableGoal) {
   // its closest, so the map does not meet the paper's premise of a meeting in the centre.
   EXPECT_NEAR(mapgen::CentreApproachM(m.picture_bgr, layout) / kMetresPerInch, 248.5, 0.1);
   EXPECT_FALSE(mapgen::PassesCentre(m.picture_bgr, layout));
-  // The speeds of the paper's three scenarios.
-  for (const char* arena : {"arena"}) {
+  // The speeds of the paper's three scenarios, the same on both arenas.
+  for (const char* arena : {"arena", "arena2"}) {
     for (const auto& [pct, inches] :
          {std::pair{"0pct", 30.0}, std::pair{"10pct", 33.0}, std::pair{"20pct", 36.0}}) {
       const std::string file = std::string(arena) + "_" + pct + ".yaml";
@@ -213,6 +213,22 @@ TEST(ShippedFiles, ArenaHasHiddenStartsAndAReachableGoal) {
       EXPECT_EQ(sc.map_path, test::SourcePath("maps/" + std::string(arena) + ".yaml")) << file;
     }
   }
+}
+
+TEST(ShippedFiles, SecondArenaPassesEveryCheckAndIsTheGeneratorsDrawing) {
+  const MapData m = LoadMap(test::SourcePath("maps/arena2.yaml"));
+  const Scenario s = LoadScenario(test::SourcePath("maps/scenarios/arena2_0pct.yaml"));
+  const mapgen::Layout layout = LayoutOf(s);
+  EXPECT_TRUE(mapgen::StartsHidden(m.picture_bgr, layout));
+  EXPECT_TRUE(mapgen::GoalReachable(m.picture_bgr, layout));
+  EXPECT_TRUE(mapgen::PassesCentre(m.picture_bgr, layout));
+  EXPECT_NEAR(mapgen::CentreApproachM(m.picture_bgr, layout) / kMetresPerInch, 22.5, 0.1);
+  // maps/experiments/README.md's rule: the first seed from 2 upward that passes (seed 2 is the
+  // first arena, which fails the centre check), as pe_mapgen --seed 2 draws it.
+  const mapgen::Generated g = mapgen::Generate(mapgen::Kind::kArena, 2, mapgen::Layout{});
+  EXPECT_EQ(g.seed_used, 3u);
+  EXPECT_EQ(g.attempts, 2);
+  EXPECT_EQ(cv::norm(g.picture_bgr, m.picture_bgr, cv::NORM_L1), 0.0);
 }
 
 TEST(MapGen, SameSeedSamePictureAndTheChecksHold) {
