@@ -146,6 +146,16 @@ AgentConfig FromView(const YamlView& root) {
         b.Double("smart_seeding_timeout_s", kTiny, 120.0, r.smart_seeding_timeout_s);
     r.resume_after_s = b.Double("resume_after_s", kTiny, 120.0, r.resume_after_s);
     r.evade_radius_m = b.Double("evade_radius_m", 0.0, 100.0, r.evade_radius_m);
+    if (b.Has("pursuer_kind")) {
+      const std::string k = b.String("pursuer_kind");
+      if (k == "paper") {
+        r.pursuer_kind = PursuerKind::kPaper;
+      } else if (k == "naive") {
+        r.pursuer_kind = PursuerKind::kNaive;
+      } else {
+        b.Fail("pursuer_kind", "expected 'paper' or 'naive', got '" + k + "'");
+      }
+    }
   }
   if (root.Has("watchdog")) {
     const YamlView d = root.Child("watchdog");
@@ -164,6 +174,10 @@ std::string RoleName(Role role) { return role == Role::kPursuer ? "pursuer" : "e
 
 std::string BudgetName(PlannerBudget budget) {
   return budget == PlannerBudget::kCycles ? "cycles" : "time";
+}
+
+std::string PursuerKindName(PursuerKind kind) {
+  return kind == PursuerKind::kPaper ? "paper" : "naive";
 }
 
 Role ParseRole(const std::string& name, const std::string& where) {
@@ -276,6 +290,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "smart_seeding_timeout_s" << YAML::Value << b.smart_seeding_timeout_s;
   out << YAML::Key << "resume_after_s" << YAML::Value << b.resume_after_s;
   out << YAML::Key << "evade_radius_m" << YAML::Value << b.evade_radius_m;
+  out << YAML::Key << "pursuer_kind" << YAML::Value << PursuerKindName(b.pursuer_kind);
   out << YAML::EndMap;
 
   out << YAML::Key << "watchdog" << YAML::Value << YAML::BeginMap;

@@ -64,6 +64,9 @@
 //     smart_seeding_timeout_s: 10    smart seeding gives up after this [s], (0, 120]
 //     resume_after_s: 5              evader: unseen this long: back to the goal [s], (0, 120]
 //     evade_radius_m: 0              evader: hiding points within this [m], 0 = anywhere, [0, 100]
+//     pursuer_kind: paper            pursuer: paper (prediction, smart seeding) | naive (chase
+//                                    the sighting, then the last sighting, then Algorithm 3;
+//                                    agent/behaviour/naive_pursuer.hpp), default paper
 //   (the behaviours' random walk lasts control.random_walk_s)
 //   watchdog:
 //     frame_timeout_s: 0.5           no frames this long: command zero, (0, 600]
@@ -81,9 +84,11 @@ namespace pe::agent {
 
 enum class Role { kPursuer, kEvader };
 enum class PlannerBudget { kCycles, kTime };
+enum class PursuerKind { kPaper, kNaive };
 
 std::string RoleName(Role role);
 std::string BudgetName(PlannerBudget budget);
+std::string PursuerKindName(PursuerKind kind);
 // Throws InputError naming `where` for anything but "pursuer" or "evader".
 Role ParseRole(const std::string& name, const std::string& where);
 
@@ -149,6 +154,7 @@ struct BehaviourConfig {
   double smart_seeding_timeout_s = 10.0;
   double resume_after_s = 5.0;
   double evade_radius_m = 0.0;
+  PursuerKind pursuer_kind = PursuerKind::kPaper;
 };
 
 struct ControlConfig {

@@ -7,7 +7,9 @@ namespace pe::agent {
 
 FirmwareParts MakeFirmwareParts(const AgentConfig& config, MonotonicClockUs clock) {
   FirmwareParts parts;
-  if (config.role == Role::kPursuer) {
+  if (config.role == Role::kPursuer && config.behaviour.pursuer_kind == PursuerKind::kNaive) {
+    parts.behaviour = std::make_unique<NaivePursuerAdapter>(config);
+  } else if (config.role == Role::kPursuer) {
     parts.behaviour = std::make_unique<PursuerAdapter>(config);
   } else {
     parts.behaviour = std::make_unique<EvaderAdapter>(config);

@@ -35,6 +35,31 @@ BehaviourDecision ToDecision(const behaviour::BehaviourOutput& out) {
   return d;
 }
 
+// The layer's view of this step (the other robot's sighting of class `wanted` in this frame).
+behaviour::BehaviourInput LayerInput(const BehaviourInput& in, RobotClass wanted) {
+  return {in.now_s,
+          in.pose,
+          in.belief,
+          SightingNow(in, wanted),
+          in.stuck,
+          in.target_reached,
+          in.target_unreachable};
+}
+
+// Final approach: the range sensors cannot tell the evader from a wall, and Algorithm 2 would
+// turn the pursuer away from the robot it is about to touch (seen: an evader parked in a corner
+// never caught).
+void FinalApproach(const behaviour::BehaviourInput& bin, bool pursuing, double approach_m,
+                   BehaviourDecision& d) {
+  if (bin.other_seen && pursuing && (*bin.other_seen - bin.pose.position()).norm() < approach_m) {
+    d.avoid_obstacles = false;
+  }
+}
+
+double ApproachM(const AgentConfig& c) {
+  return c.footprint.length_m + c.range_sensors[kRangeLeft].max_m;
+}
+
 }  // namespace
 
 behaviour::PursuerSettings PursuerSettingsFor(const AgentConfig& c) {
@@ -69,6 +94,16 @@ behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& c) {
   return s;
 }
 
+behaviour::NaivePursuerSettings NaivePursuerSettingsFor(const AgentConfig& c) {
+  behaviour::NaivePursuerSettings s;
+  s.seeds = SeedSettingsFor(c);
+  s.rechoose_hz = c.behaviour.rechoose_hz;
+  s.sight_lost_s = c.behaviour.sight_lost_s;
+  s.random_walk_s = c.control.random_walk_s;
+  s.seed = c.seed ^ kPursuerSalt;
+  return s;
+}
+
 std::optional<Vec2> SightingNow(const BehaviourInput& in, RobotClass wanted) {
   if (!in.sees_other) return std::nullopt;
   // The history is in time order: this frame's sightings are at its end.
@@ -79,36 +114,39 @@ std::optional<Vec2> SightingNow(const BehaviourInput& in, RobotClass wanted) {
 }
 
 PursuerAdapter::PursuerAdapter(const AgentConfig& config)
-    : layer_(PursuerSettingsFor(config)),
-      approach_m_(config.footprint.length_m + config.range_sensors[kRangeLeft].max_m) {}
+    : layer_(PursuerSettingsFor(config)), approach_m_(ApproachM(config)) {}
 
 std::vector<std::string> PursuerAdapter::ModeNames() const {
   return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
 }
 
 BehaviourDecision PursuerAdapter::Decide(const BehaviourInput& in) {
-  const behaviour::BehaviourInput bin{in.now_s,
-                                      in.pose,
-                                      in.belief,
-                                      SightingNow(in, RobotClass::kEvader),
-                                      in.stuck,
-                                      in.target_reached,
-                                      in.target_unreachable};
+  const behaviour::BehaviourInput bin = LayerInput(in, RobotClass::kEvader);
   const behaviour::BehaviourOutput out = layer_.Step(bin);
   BehaviourDecision d = ToDecision(out);
-  // Final approach: the range sensors cannot tell the evader from a wall, and Algorithm 2 would
-  // turn the pursuer away from the robot it is about to touch (seen: an evader parked in a
-  // corner never caught).
-  if (bin.other_seen && out.mode == static_cast<int>(behaviour::PursuerMode::kPursue) &&
-      (*bin.other_seen - in.pose.position()).norm() < approach_m_) {
-    d.avoid_obstacles = false;
-  }
+  FinalApproach(bin, out.mode == static_cast<int>(behaviour::PursuerMode::kPursue), approach_m_, d);
   if (out.prediction) {
     const behaviour::Prediction& p = *out.prediction;
     d.prediction = p.point;
     d.prediction_pattern = std::string(behaviour::PatternName(p.pattern));
     d.prediction_target_t_s = in.now_s + (p.speed_mps > 1e-9 ? p.distance_m / p.speed_mps : 0.0);
   }
+  return d;
+}
+
+NaivePursuerAdapter::NaivePursuerAdapter(const AgentConfig& config)
+    : layer_(NaivePursuerSettingsFor(config)), approach_m_(ApproachM(config)) {}
+
+std::vector<std::string> NaivePursuerAdapter::ModeNames() const {
+  return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
+}
+
+BehaviourDecision NaivePursuerAdapter::Decide(const BehaviourInput& in) {
+  const behaviour::BehaviourInput bin = LayerInput(in, RobotClass::kEvader);
+  const behaviour::BehaviourOutput out = layer_.Step(bin);
+  BehaviourDecision d = ToDecision(out);
+  FinalApproach(bin, out.mode == static_cast<int>(behaviour::NaivePursuerMode::kPursue),
+                approach_m_, d);
   return d;
 }
 
@@ -120,14 +158,7 @@ std::vector<std::string> EvaderAdapter::ModeNames() const {
 }
 
 BehaviourDecision EvaderAdapter::Decide(const BehaviourInput& in) {
-  const behaviour::BehaviourInput bin{in.now_s,
-                                      in.pose,
-                                      in.belief,
-                                      SightingNow(in, RobotClass::kPursuer),
-                                      in.stuck,
-                                      in.target_reached,
-                                      in.target_unreachable};
-  return ToDecision(layer_.Step(bin));
+  return ToDecision(layer_.Step(LayerInput(in, RobotClass::kPursuer)));
 }
 
 }  // namespace pe::agent

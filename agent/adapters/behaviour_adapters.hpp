@@ -9,6 +9,7 @@
 
 #include "agent/behaviour.hpp"
 #include "agent/behaviour/evader.hpp"
+#include "agent/behaviour/naive_pursuer.hpp"
 #include "agent/behaviour/pursuer.hpp"
 #include "agent/config.hpp"
 
@@ -17,6 +18,7 @@ namespace pe::agent {
 // Settings of the behaviour layers from the agent configuration (behaviour and control blocks).
 behaviour::PursuerSettings PursuerSettingsFor(const AgentConfig& config);
 behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& config);
+behaviour::NaivePursuerSettings NaivePursuerSettingsFor(const AgentConfig& config);
 
 // The other robot's position in this frame (the newest sighting stamped now_s of a robot of class
 // `wanted`; robots of unknown class count too), if any.
@@ -32,6 +34,19 @@ class PursuerAdapter : public Behaviour {
  private:
   behaviour::PursuerBehaviour layer_;
   double approach_m_;  // closer than this to the evader in sight: no Algorithm 2
+};
+
+// The naive baseline pursuer (behaviour.pursuer_kind: naive), with the same final approach as
+// PursuerAdapter's (no Algorithm 2 next to the evader in sight).
+class NaivePursuerAdapter : public Behaviour {
+ public:
+  explicit NaivePursuerAdapter(const AgentConfig& config);
+  std::vector<std::string> ModeNames() const override;
+  BehaviourDecision Decide(const BehaviourInput& in) override;
+
+ private:
+  behaviour::NaivePursuerBehaviour layer_;
+  double approach_m_;
 };
 
 class EvaderAdapter : public Behaviour {

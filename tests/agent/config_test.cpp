@@ -31,6 +31,7 @@ TEST(AgentConfig, MinimalFileGetsTheDefaults) {
   EXPECT_EQ(c.planner.cycles_per_tick, 25);
   EXPECT_DOUBLE_EQ(c.watchdog.frame_timeout_s, 0.5);
   EXPECT_FALSE(c.goal.has_value());
+  EXPECT_EQ(c.behaviour.pursuer_kind, PursuerKind::kPaper);
 }
 
 TEST(AgentConfig, SaveThenLoadGivesTheSameConfig) {
@@ -48,6 +49,7 @@ TEST(AgentConfig, SaveThenLoadGivesTheSameConfig) {
   c.planner = {32, 50, 2.5};
   c.control.lookahead_m = 0.7;
   c.watchdog = {0.25, 3.0, 9.0};
+  c.behaviour.pursuer_kind = PursuerKind::kNaive;
   const std::string file = test::TempDir() + "/agent.yaml";
   SaveAgentConfig(c, file);
   const AgentConfig d = LoadAgentConfig(file);
@@ -75,6 +77,8 @@ TEST(AgentConfig, BadFieldsAreNamed) {
             "a.yaml: seed: expected an unsigned 64-bit integer, got '-3'");
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\ntiming: {tick_hz: 0}"),
             "a.yaml: timing.tick_hz: value 0 is outside [1e-09, 1000]");
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nbehaviour: {pursuer_kind: smart}"),
+            "a.yaml: behaviour.pursuer_kind: expected 'paper' or 'naive', got 'smart'");
   EXPECT_EQ(ErrorOf("[1, 2]"), "a.yaml: expected a YAML mapping at the top level");
   try {
     LoadAgentConfig("/nonexistent/agent.yaml");

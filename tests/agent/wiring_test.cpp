@@ -198,6 +198,29 @@ TEST(Wiring, WithSmartSeedingOffThePursuerExploresAfterLosingSight) {
   }
 }
 
+TEST(Wiring, NaivePursuerChasesTheSightingThenTheLastSighting) {
+  Rig rig(Role::kPursuer);
+  rig.config.behaviour.pursuer_kind = PursuerKind::kNaive;
+  rig.Start();
+  std::vector<std::string> names;
+  for (const auto& [mode, seconds] : rig.fw->mode_times()) names.push_back(mode);
+  EXPECT_EQ(names, (std::vector<std::string>{"explore", "last_sighting", "pursue", "random_walk"}));
+  Vec2 last;
+  for (int i = 0; i < 10; ++i) {
+    rig.world.other = Pose2{(200 + 1.5 * i) * kIn, 400 * kIn, 0.0};
+    rig.Step();
+    last = rig.state().sightings.back().position;
+  }
+  EXPECT_EQ(rig.state().behaviour.mode, "pursue");
+  ASSERT_TRUE(rig.state().behaviour.goal);
+  EXPECT_LT((*rig.state().behaviour.goal - last).norm(), 1e-9);
+  EXPECT_TRUE(rig.state().predictions.empty());
+  rig.world.other.reset();
+  for (int i = 0; i < 10; ++i) rig.Step();
+  EXPECT_EQ(rig.state().behaviour.mode, "last_sighting");
+  EXPECT_LT((*rig.state().behaviour.goal - last).norm(), 1e-9);
+}
+
 TEST(Wiring, SummaryHoldsModesPredictionsAndCounters) {
   Rig rig(Role::kPursuer);
   rig.Start();
