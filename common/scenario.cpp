@@ -10,6 +10,8 @@
 #include "common/input_error.hpp"
 #include "common/yaml_fields.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 namespace pe {
 namespace {
 
@@ -92,6 +94,10 @@ RobotSpec ReadRobot(const YamlView& r, std::set<std::string>& ids) {
 
 const char* RoleName(Role role) { return role == Role::kPursuer ? "pursuer" : "evader"; }
 
+const char* IntentName(EvaderIntent intent) {
+  return intent == EvaderIntent::kGoal ? "goal" : "survive";
+}
+
 int Scenario::pursuer_index() const {
   for (std::size_t i = 0; i < robots.size(); ++i) {
     if (robots[i].role == Role::kPursuer) return static_cast<int>(i);
@@ -120,6 +126,12 @@ Scenario LoadScenario(const std::string& path) {
   s.tick_hz = y.Double("tick_hz", 1.0, 1000.0, 20.0);
   s.physics_substeps = y.Int("physics_substeps", 1, 100, 4);
   s.time_limit_s = y.Double("time_limit_s", 0.1, 86400.0, 120.0);
+  const std::string intent = y.String("intent", "goal");
+  if (intent == "survive") {
+    s.intent = EvaderIntent::kSurvive;
+  } else if (intent != "goal") {
+    y.Fail("intent", "expected 'goal' or 'survive', got '" + intent + "'");
+  }
 
   const YamlView goal = y.Child("goal");
   s.goal.position = Vec2(goal.Double("x_m", -1e6, 1e6), goal.Double("y_m", -1e6, 1e6));
@@ -151,6 +163,54 @@ Scenario LoadScenario(const std::string& path) {
   }
   if (evaders < 1) y.Fail("robots", "expected at least one evader, found none");
   return s;
+}
+
+std::string ScenarioToYaml(const Scenario& s) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(std::numeric_limits<double>::max_digits10);
+  out << YAML::BeginMap;
+  out << YAML::Key << "map" << YAML::Value
+      << std::filesystem::absolute(s.map_path).lexically_normal().string();
+  out << YAML::Key << "seed" << YAML::Value << s.seed;
+  out << YAML::Key << "tick_hz" << YAML::Value << s.tick_hz;
+  out << YAML::Key << "physics_substeps" << YAML::Value << s.physics_substeps;
+  out << YAML::Key << "time_limit_s" << YAML::Value << s.time_limit_s;
+  out << YAML::Key << "intent" << YAML::Value << IntentName(s.intent);
+  out << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap;
+  out << YAML::Key << "x_m" << YAML::Value << s.goal.position.x();
+  out << YAML::Key << "y_m" << YAML::Value << s.goal.position.y();
+  out << YAML::Key << "radius_m" << YAML::Value << s.goal.radius_m;
+  out << YAML::EndMap;
+  const SensorSpec& n = s.sensors;
+  out << YAML::Key << "sensors" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "range_angles_deg" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const double a : n.range_angles_rad) out << RadToDeg(a);
+  out << YAML::EndSeq;
+  out << YAML::Key << "range_max_m" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (const double r : n.range_max_m) out << r;
+  out << YAML::EndSeq;
+  out << YAML::Key << "vision_fov_deg" << YAML::Value << RadToDeg(n.vision_fov_rad);
+  out << YAML::Key << "vision_rays" << YAML::Value << n.vision_rays;
+  out << YAML::Key << "vision_range_m" << YAML::Value << n.vision_range_m;
+  out << YAML::EndMap;
+  out << YAML::Key << "robots" << YAML::Value << YAML::BeginSeq;
+  for (const RobotSpec& r : s.robots) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << r.id;
+    out << YAML::Key << "role" << YAML::Value << RoleName(r.role);
+    out << YAML::Key << "start" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "x_m" << YAML::Value << r.start.x;
+    out << YAML::Key << "y_m" << YAML::Value << r.start.y;
+    out << YAML::Key << "theta_deg" << YAML::Value << RadToDeg(r.start.theta);
+    out << YAML::EndMap;
+    out << YAML::Key << "length_m" << YAML::Value << r.shape.length_m;
+    out << YAML::Key << "base_m" << YAML::Value << r.shape.base_m;
+    out << YAML::Key << "max_wheel_speed_mps" << YAML::Value << r.max_wheel_speed_mps;
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
 }
 
 void CheckScenarioOnMap(const Scenario& s, const OccupancyGrid& grid) {

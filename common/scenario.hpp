@@ -7,7 +7,10 @@
 //   tick_hz: 20                 [Hz] sensor frames and motor commands, 1..1000, default 20
 //   physics_substeps: 4         physics steps per tick, 1..100, default 4
 //   time_limit_s: 120           [s] episode length limit, 0.1..86400, default 120
-//   goal:                       required: the evader's goal
+//   intent: goal                the evader's intent: goal (reaching the goal wins) | survive
+//                               (no goal win: it only has to last the time limit, outcome
+//                               timeout; agents get behaviour.evader_intent: survive), default goal
+//   goal:                       required: the evader's goal (not a win under intent: survive)
 //     x_m, y_m                  [m] required, world frame, inside the map
 //     radius_m                  [m] 0.001..100, default 0.3048 (12 in)
 //   sensors:                    optional mapping; every field optional
@@ -42,6 +45,9 @@ namespace pe {
 enum class Role { kPursuer, kEvader };
 const char* RoleName(Role role);  // "pursuer" | "evader"
 
+enum class EvaderIntent { kGoal, kSurvive };
+const char* IntentName(EvaderIntent intent);  // "goal" | "survive"
+
 struct RobotSpec {
   std::string id;
   Role role = Role::kPursuer;
@@ -72,6 +78,7 @@ struct Scenario {
   double tick_hz = 20.0;
   int physics_substeps = 4;
   double time_limit_s = 120.0;
+  EvaderIntent intent = EvaderIntent::kGoal;
   GoalSpec goal;
   SensorSpec sensors;
   std::vector<RobotSpec> robots;
@@ -83,6 +90,10 @@ struct Scenario {
 
 // Reads and validates a scenario file; throws InputError naming the file and field.
 Scenario LoadScenario(const std::string& path);
+
+// The scenario as a file LoadScenario reads back to the same settings (full double precision; the
+// map as an absolute path, so that the file may live anywhere). Comments are not kept.
+std::string ScenarioToYaml(const Scenario& scenario);
 
 // Checks starts and goal against the map; throws InputError naming the scenario file and field,
 // e.g. "s.yaml: robots[1].start: the robot's footprint overlaps an obstacle at (1.23, 4.56)".

@@ -32,6 +32,7 @@ void EpisodeRules::AfterSubstep(const World& world, bool captured, EpisodeState&
     state.reason = "the pursuer touched the evader";
     return;
   }
+  if (scenario_.intent == EvaderIntent::kSurvive) return;  // no goal win: last the time limit
   for (int i = 0; i < world.num_robots(); ++i) {
     if (scenario_.robots[static_cast<std::size_t>(i)].role != Role::kEvader) continue;
     if ((world.robot(i).pose.position() - scenario_.goal.position).norm() <=

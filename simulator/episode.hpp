@@ -1,6 +1,7 @@
 #pragma once
 // Episode rules: capture (the pursuer's triangle touches an evader's at any substep), goal (an
-// evader's centroid within the goal radius), time limit, and abort (a robot lost, or a stop).
+// evader's centroid within the goal radius; never under intent: survive), time limit, and abort (a
+// robot lost, or a stop).
 
 #include <string>
 

@@ -221,6 +221,18 @@ TEST(Episode, ReachingTheGoalWinsForTheEvader) {
   EXPECT_GT(sim.rules().EvaderGoalDistance(sim.world()), s.goal.radius_m - 0.762 * 0.0125 - 1e-9);
 }
 
+TEST(Episode, UnderIntentSurviveTheGoalIsNoWinAndTheTimeLimitEndsIt) {
+  const OccupancyGrid grid = FreeGrid();
+  Scenario s = TwoRobots({1.0, 6.0, 0.0}, {1.0, 1.0, kPi / 2});
+  s.goal.position = Vec2(1.0, 3.0);
+  s.intent = EvaderIntent::kSurvive;
+  s.time_limit_s = 5.0;
+  Simulation sim(s, grid, 1);
+  for (int k = 0; k < 200 && !sim.state().over(); ++k) sim.Step({{0.0, 0.0}, {1.0, 1.0}});
+  EXPECT_EQ(sim.state().outcome, Outcome::kTimeout);  // drove through the goal at t ~ 2.2 s
+  EXPECT_NEAR(sim.elapsed_s(), 5.0, 1e-9);
+}
+
 TEST(Episode, TimeLimitEndsAsTimeout) {
   const OccupancyGrid grid = FreeGrid();
   Scenario s = TwoRobots({1.0, 6.0, 0.0}, {1.0, 1.0, 0.0});

@@ -92,6 +92,32 @@ TEST(Scenario, LoadsEveryField) {
   EXPECT_EQ(ErrorOf(kGood), "(no error)");
 }
 
+TEST(Scenario, IntentDefaultsToGoalAndSurviveIsRead) {
+  EXPECT_EQ(LoadScenario(WriteScenario(kGood)).intent, EvaderIntent::kGoal);
+  const Scenario s =
+      LoadScenario(WriteScenario(Replace(kGood, "time_limit_s: 60\n", "intent: survive\n")));
+  EXPECT_EQ(s.intent, EvaderIntent::kSurvive);
+  EXPECT_NE(ErrorOf(Replace(kGood, "time_limit_s: 60\n", "intent: hide\n"))
+                .find("s.yaml: intent: expected 'goal' or 'survive', got 'hide'"),
+            std::string::npos);
+}
+
+TEST(Scenario, SavedTextLoadsBackToTheSameSettings) {
+  const Scenario a =
+      LoadScenario(WriteScenario(Replace(kGood, "time_limit_s: 60\n", "intent: survive\n")));
+  const std::string path = test::TempDir() + "/saved.yaml";
+  std::ofstream(path) << ScenarioToYaml(a);
+  const Scenario b = LoadScenario(path);
+  EXPECT_EQ(ScenarioToYaml(b), ScenarioToYaml(a));
+  EXPECT_EQ(b.intent, EvaderIntent::kSurvive);
+  EXPECT_EQ(b.seed, a.seed);
+  EXPECT_EQ(b.goal.position, a.goal.position);
+  EXPECT_EQ(b.robots[0].max_wheel_speed_mps, a.robots[0].max_wheel_speed_mps);
+  EXPECT_NEAR(b.robots[0].start.theta, a.robots[0].start.theta, 1e-12);
+  EXPECT_EQ(b.sensors.vision_rays, a.sensors.vision_rays);
+  EXPECT_EQ(std::filesystem::path(b.map_path), std::filesystem::absolute(a.map_path));
+}
+
 TEST(Scenario, MissingOrWrongTypedFieldsAreNamed) {
   EXPECT_NE(ErrorOf(Replace(kGood, "goal: {x_m: 1.0, y_m: 14.0, radius_m: 0.25}\n", ""))
                 .find("s.yaml: goal: missing required field"),
