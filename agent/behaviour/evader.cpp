@@ -11,7 +11,9 @@ EvaderBehaviour::EvaderBehaviour(const Vec2& goal, const EvaderSettings& setting
       rng_(settings.seed),
       clock_(kModeNames.size()),
       rechoose_(settings.rechoose_hz),
-      fields_(FieldCache::NearClearanceFor(settings.seeds)) {}
+      fields_(FieldCache::NearClearanceFor(settings.seeds)) {
+  if (settings_.survive) mode_ = mode_before_walk_ = EvaderMode::kEvade;
+}
 
 BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
   if (in.other_seen) last_seen_s_ = in.now_s;
@@ -32,7 +34,8 @@ BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
 
   const Vec2 here = in.pose.position();
   // "He has seen me too": flee when the pursuer is in sight and nearer than the goal.
-  const bool threat = in.other_seen && (*in.other_seen - here).norm() < (goal_ - here).norm();
+  const bool threat = in.other_seen &&
+                      (settings_.survive || (*in.other_seen - here).norm() < (goal_ - here).norm());
   const double unseen_s = last_seen_s_ < 0.0 ? 1e300 : in.now_s - last_seen_s_;
   switch (mode_) {
     case EvaderMode::kGoToGoal:
@@ -52,7 +55,7 @@ BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
         mode_ = EvaderMode::kFlee;
       } else if (threat) {
         // Flee is off: keep hiding; the unseen time restarts from this sighting.
-      } else if (unseen_s >= settings_.resume_after_s) {
+      } else if (!settings_.survive && unseen_s >= settings_.resume_after_s) {
         mode_ = EvaderMode::kGoToGoal;
         hide_.reset();
       }
@@ -91,7 +94,11 @@ BehaviourOutput EvaderBehaviour::Output() const {
   out.mode = static_cast<int>(mode_);
   out.mode_name = kModeNames[static_cast<std::size_t>(out.mode)];
   const EvaderMode acting = mode_ == EvaderMode::kRandomWalk ? mode_before_walk_ : mode_;
-  out.goal = acting == EvaderMode::kEvade && hide_ ? *hide_ : goal_;
+  if (acting == EvaderMode::kEvade && hide_) {
+    out.goal = *hide_;
+  } else if (!settings_.survive || acting != EvaderMode::kEvade) {
+    out.goal = goal_;  // survive: still the flee's heading; evade with nowhere to hide holds
+  }
   out.flee = mode_ == EvaderMode::kFlee;
   out.random_walk = mode_ == EvaderMode::kRandomWalk;
   return out;

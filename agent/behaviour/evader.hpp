@@ -40,6 +40,11 @@ struct EvaderSettings {
   // Ablation switch (on in the paper). Off: the evader never flees; a threat sends it straight
   // to evade (go_to_goal -> evade, evade stays evade while the threat lasts).
   bool flee = true;
+  // Intent survive (pe_bench_chase): no goal to reach, only the time limit to last. The evader
+  // starts in evade and never resumes the goal: it flees while it sees the pursuer (any sighting
+  // is a threat; the goal is only flee's heading) and hides at the least visible point
+  // otherwise; with no hiding point it holds.
+  bool survive = false;
 };
 
 class EvaderBehaviour {
