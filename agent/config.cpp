@@ -156,6 +156,16 @@ AgentConfig FromView(const YamlView& root) {
         b.Fail("pursuer_kind", "expected 'paper' or 'naive', got '" + k + "'");
       }
     }
+    if (b.Has("evader_intent")) {
+      const std::string k = b.String("evader_intent");
+      if (k == "goal") {
+        r.evader_intent = EvaderIntent::kGoal;
+      } else if (k == "survive") {
+        r.evader_intent = EvaderIntent::kSurvive;
+      } else {
+        b.Fail("evader_intent", "expected 'goal' or 'survive', got '" + k + "'");
+      }
+    }
   }
   if (root.Has("watchdog")) {
     const YamlView d = root.Child("watchdog");
@@ -178,6 +188,10 @@ std::string BudgetName(PlannerBudget budget) {
 
 std::string PursuerKindName(PursuerKind kind) {
   return kind == PursuerKind::kPaper ? "paper" : "naive";
+}
+
+std::string EvaderIntentName(EvaderIntent intent) {
+  return intent == EvaderIntent::kGoal ? "goal" : "survive";
 }
 
 Role ParseRole(const std::string& name, const std::string& where) {
@@ -291,6 +305,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "resume_after_s" << YAML::Value << b.resume_after_s;
   out << YAML::Key << "evade_radius_m" << YAML::Value << b.evade_radius_m;
   out << YAML::Key << "pursuer_kind" << YAML::Value << PursuerKindName(b.pursuer_kind);
+  out << YAML::Key << "evader_intent" << YAML::Value << EvaderIntentName(b.evader_intent);
   out << YAML::EndMap;
 
   out << YAML::Key << "watchdog" << YAML::Value << YAML::BeginMap;

@@ -67,6 +67,9 @@
 //     pursuer_kind: paper            pursuer: paper (prediction, smart seeding) | naive (chase
 //                                    the sighting, then the last sighting, then Algorithm 3;
 //                                    agent/behaviour/naive_pursuer.hpp), default paper
+//     evader_intent: goal            evader: goal (go to the goal) | survive (no goal: flee when
+//                                    it sees the pursuer, else hide; the launcher sets it from
+//                                    the scenario's intent), default goal
 //   (the behaviours' random walk lasts control.random_walk_s)
 //   watchdog:
 //     frame_timeout_s: 0.5           no frames this long: command zero, (0, 600]
@@ -85,10 +88,12 @@ namespace pe::agent {
 enum class Role { kPursuer, kEvader };
 enum class PlannerBudget { kCycles, kTime };
 enum class PursuerKind { kPaper, kNaive };
+enum class EvaderIntent { kGoal, kSurvive };
 
 std::string RoleName(Role role);
 std::string BudgetName(PlannerBudget budget);
 std::string PursuerKindName(PursuerKind kind);
+std::string EvaderIntentName(EvaderIntent intent);
 // Throws InputError naming `where` for anything but "pursuer" or "evader".
 Role ParseRole(const std::string& name, const std::string& where);
 
@@ -155,6 +160,7 @@ struct BehaviourConfig {
   double resume_after_s = 5.0;
   double evade_radius_m = 0.0;
   PursuerKind pursuer_kind = PursuerKind::kPaper;
+  EvaderIntent evader_intent = EvaderIntent::kGoal;
 };
 
 struct ControlConfig {

@@ -91,6 +91,7 @@ behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& c) {
   s.random_walk_s = c.control.random_walk_s;
   s.seed = c.seed ^ kEvaderSalt;
   s.flee = b.flee;
+  s.survive = b.evader_intent == EvaderIntent::kSurvive;
   return s;
 }
 

@@ -50,6 +50,7 @@ TEST(AgentConfig, SaveThenLoadGivesTheSameConfig) {
   c.control.lookahead_m = 0.7;
   c.watchdog = {0.25, 3.0, 9.0};
   c.behaviour.pursuer_kind = PursuerKind::kNaive;
+  c.behaviour.evader_intent = EvaderIntent::kSurvive;
   const std::string file = test::TempDir() + "/agent.yaml";
   SaveAgentConfig(c, file);
   const AgentConfig d = LoadAgentConfig(file);
@@ -79,6 +80,9 @@ TEST(AgentConfig, BadFieldsAreNamed) {
             "a.yaml: timing.tick_hz: value 0 is outside [1e-09, 1000]");
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nbehaviour: {pursuer_kind: smart}"),
             "a.yaml: behaviour.pursuer_kind: expected 'paper' or 'naive', got 'smart'");
+  EXPECT_EQ(ErrorOf("robot: {id: e, role: evader}\ngoal: {x_m: 1, y_m: 1}\n"
+                    "behaviour: {evader_intent: win}"),
+            "a.yaml: behaviour.evader_intent: expected 'goal' or 'survive', got 'win'");
   EXPECT_EQ(ErrorOf("[1, 2]"), "a.yaml: expected a YAML mapping at the top level");
   try {
     LoadAgentConfig("/nonexistent/agent.yaml");

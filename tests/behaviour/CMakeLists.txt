@@ -18,3 +18,4 @@ pe_add_gtest(behaviour_frontier_test frontier_test.cpp LIBS pe_behaviour)
 # The scripted line policy against hand-made worlds (the firmware's test world).
 pe_add_gtest(behaviour_policy_test policy_test.cpp LIBS pe_agent_test_world)
 pe_add_gtest(behaviour_naive_pursuer_test naive_pursuer_test.cpp LIBS pe_behaviour)
+pe_add_gtest(behaviour_evader_survive_test evader_survive_test.cpp LIBS pe_behaviour)

@@ -38,6 +38,9 @@ agent::AgentConfig AgentConfigFor(const Scenario& s, const RobotSpec& robot,
              grid.origin().y()};
   if (robot.role == Role::kEvader) {
     c.goal = agent::GoalConfig{s.goal.position.x(), s.goal.position.y(), s.goal.radius_m};
+    if (s.intent == EvaderIntent::kSurvive) {
+      c.behaviour.evader_intent = agent::EvaderIntent::kSurvive;
+    }
   }
   c.timing.tick_hz = s.tick_hz;
   c.seed = AgentSeed(episode_seed, robot.id);
