@@ -166,6 +166,16 @@ AgentConfig FromView(const YamlView& root) {
         b.Fail("evader_intent", "expected 'goal' or 'survive', got '" + k + "'");
       }
     }
+    if (b.Has("evader_kind")) {
+      const std::string k = b.String("evader_kind");
+      if (k == "paper") {
+        r.evader_kind = EvaderKind::kPaper;
+      } else if (k == "direct") {
+        r.evader_kind = EvaderKind::kDirect;
+      } else {
+        b.Fail("evader_kind", "expected 'paper' or 'direct', got '" + k + "'");
+      }
+    }
   }
   if (root.Has("watchdog")) {
     const YamlView d = root.Child("watchdog");
@@ -192,6 +202,10 @@ std::string PursuerKindName(PursuerKind kind) {
 
 std::string EvaderIntentName(EvaderIntent intent) {
   return intent == EvaderIntent::kGoal ? "goal" : "survive";
+}
+
+std::string EvaderKindName(EvaderKind kind) {
+  return kind == EvaderKind::kPaper ? "paper" : "direct";
 }
 
 Role ParseRole(const std::string& name, const std::string& where) {
@@ -306,6 +320,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "evade_radius_m" << YAML::Value << b.evade_radius_m;
   out << YAML::Key << "pursuer_kind" << YAML::Value << PursuerKindName(b.pursuer_kind);
   out << YAML::Key << "evader_intent" << YAML::Value << EvaderIntentName(b.evader_intent);
+  out << YAML::Key << "evader_kind" << YAML::Value << EvaderKindName(b.evader_kind);
   out << YAML::EndMap;
 
   out << YAML::Key << "watchdog" << YAML::Value << YAML::BeginMap;

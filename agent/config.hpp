@@ -70,6 +70,9 @@
 //     evader_intent: goal            evader: goal (go to the goal) | survive (no goal: flee when
 //                                    it sees the pursuer, else hide; the launcher sets it from
 //                                    the scenario's intent), default goal
+//     evader_kind: paper             evader: paper (flee, evade) | direct (runs straight away
+//                                    from the last sighting for 3 s, else goal or hold;
+//                                    agent/behaviour/direct_evader.hpp), default paper
 //   (the behaviours' random walk lasts control.random_walk_s)
 //   watchdog:
 //     frame_timeout_s: 0.5           no frames this long: command zero, (0, 600]
@@ -89,11 +92,13 @@ enum class Role { kPursuer, kEvader };
 enum class PlannerBudget { kCycles, kTime };
 enum class PursuerKind { kPaper, kNaive };
 enum class EvaderIntent { kGoal, kSurvive };
+enum class EvaderKind { kPaper, kDirect };
 
 std::string RoleName(Role role);
 std::string BudgetName(PlannerBudget budget);
 std::string PursuerKindName(PursuerKind kind);
 std::string EvaderIntentName(EvaderIntent intent);
+std::string EvaderKindName(EvaderKind kind);
 // Throws InputError naming `where` for anything but "pursuer" or "evader".
 Role ParseRole(const std::string& name, const std::string& where);
 
@@ -161,6 +166,7 @@ struct BehaviourConfig {
   double evade_radius_m = 0.0;
   PursuerKind pursuer_kind = PursuerKind::kPaper;
   EvaderIntent evader_intent = EvaderIntent::kGoal;
+  EvaderKind evader_kind = EvaderKind::kPaper;
 };
 
 struct ControlConfig {

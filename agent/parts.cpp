@@ -11,6 +11,8 @@ FirmwareParts MakeFirmwareParts(const AgentConfig& config, MonotonicClockUs cloc
     parts.behaviour = std::make_unique<NaivePursuerAdapter>(config);
   } else if (config.role == Role::kPursuer) {
     parts.behaviour = std::make_unique<PursuerAdapter>(config);
+  } else if (config.behaviour.evader_kind == EvaderKind::kDirect) {
+    parts.behaviour = std::make_unique<DirectEvaderAdapter>(config);
   } else {
     parts.behaviour = std::make_unique<EvaderAdapter>(config);
   }

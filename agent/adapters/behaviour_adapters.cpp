@@ -105,6 +105,15 @@ behaviour::NaivePursuerSettings NaivePursuerSettingsFor(const AgentConfig& c) {
   return s;
 }
 
+behaviour::DirectEvaderSettings DirectEvaderSettingsFor(const AgentConfig& c) {
+  behaviour::DirectEvaderSettings s;
+  s.random_walk_s = c.control.random_walk_s;
+  s.world_min = Vec2(c.world.origin_x_m, c.world.origin_y_m);
+  s.world_max = s.world_min + Vec2(c.world.width_m, c.world.height_m);
+  s.margin_m = c.footprint.circumradius_m();
+  return s;
+}
+
 std::optional<Vec2> SightingNow(const BehaviourInput& in, RobotClass wanted) {
   if (!in.sees_other) return std::nullopt;
   // The history is in time order: this frame's sightings are at its end.
@@ -159,6 +168,20 @@ std::vector<std::string> EvaderAdapter::ModeNames() const {
 }
 
 BehaviourDecision EvaderAdapter::Decide(const BehaviourInput& in) {
+  return ToDecision(layer_.Step(LayerInput(in, RobotClass::kPursuer)));
+}
+
+DirectEvaderAdapter::DirectEvaderAdapter(const AgentConfig& config)
+    : layer_(config.behaviour.evader_intent == EvaderIntent::kSurvive
+                 ? std::nullopt
+                 : std::optional<Vec2>(GoalOf(config)),
+             DirectEvaderSettingsFor(config)) {}
+
+std::vector<std::string> DirectEvaderAdapter::ModeNames() const {
+  return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
+}
+
+BehaviourDecision DirectEvaderAdapter::Decide(const BehaviourInput& in) {
   return ToDecision(layer_.Step(LayerInput(in, RobotClass::kPursuer)));
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "agent/behaviour.hpp"
+#include "agent/behaviour/direct_evader.hpp"
 #include "agent/behaviour/evader.hpp"
 #include "agent/behaviour/naive_pursuer.hpp"
 #include "agent/behaviour/pursuer.hpp"
@@ -19,6 +20,7 @@ namespace pe::agent {
 behaviour::PursuerSettings PursuerSettingsFor(const AgentConfig& config);
 behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& config);
 behaviour::NaivePursuerSettings NaivePursuerSettingsFor(const AgentConfig& config);
+behaviour::DirectEvaderSettings DirectEvaderSettingsFor(const AgentConfig& config);
 
 // The other robot's position in this frame (the newest sighting stamped now_s of a robot of class
 // `wanted`; robots of unknown class count too), if any.
@@ -59,6 +61,19 @@ class EvaderAdapter : public Behaviour {
 
  private:
   behaviour::EvaderBehaviour layer_;
+};
+
+// The direct baseline evader (behaviour.evader_kind: direct); under evader_intent survive it
+// holds instead of heading for its goal.
+class DirectEvaderAdapter : public Behaviour {
+ public:
+  // Throws InputError when the configuration has no goal.
+  explicit DirectEvaderAdapter(const AgentConfig& config);
+  std::vector<std::string> ModeNames() const override;
+  BehaviourDecision Decide(const BehaviourInput& in) override;
+
+ private:
+  behaviour::DirectEvaderBehaviour layer_;
 };
 
 }  // namespace pe::agent

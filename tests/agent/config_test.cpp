@@ -51,6 +51,7 @@ TEST(AgentConfig, SaveThenLoadGivesTheSameConfig) {
   c.watchdog = {0.25, 3.0, 9.0};
   c.behaviour.pursuer_kind = PursuerKind::kNaive;
   c.behaviour.evader_intent = EvaderIntent::kSurvive;
+  c.behaviour.evader_kind = EvaderKind::kDirect;
   const std::string file = test::TempDir() + "/agent.yaml";
   SaveAgentConfig(c, file);
   const AgentConfig d = LoadAgentConfig(file);
@@ -83,6 +84,9 @@ TEST(AgentConfig, BadFieldsAreNamed) {
   EXPECT_EQ(ErrorOf("robot: {id: e, role: evader}\ngoal: {x_m: 1, y_m: 1}\n"
                     "behaviour: {evader_intent: win}"),
             "a.yaml: behaviour.evader_intent: expected 'goal' or 'survive', got 'win'");
+  EXPECT_EQ(ErrorOf("robot: {id: e, role: evader}\ngoal: {x_m: 1, y_m: 1}\n"
+                    "behaviour: {evader_kind: sly}"),
+            "a.yaml: behaviour.evader_kind: expected 'paper' or 'direct', got 'sly'");
   EXPECT_EQ(ErrorOf("[1, 2]"), "a.yaml: expected a YAML mapping at the top level");
   try {
     LoadAgentConfig("/nonexistent/agent.yaml");
