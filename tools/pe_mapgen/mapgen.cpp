@@ -203,15 +203,16 @@ cv::Mat Draw(Kind kind, std::uint64_t seed, const Layout& l) {
 
 }  // namespace
 
-bool GoalReachable(const cv::Mat& pic, const Layout& l) {
-  const OccupancyGrid grid = Classify(pic, l);
+std::vector<std::uint8_t> CentroidReachable(const OccupancyGrid& grid, double radius_m,
+                                            const Vec2& from) {
   const int w = grid.width();
   const int h = grid.height();
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(w) * h, 0);
   cv::Mat1b occ(h, w, static_cast<unsigned char>(0));
   for (int y = 0; y < h; ++y) {
     for (int x = 0; x < w; ++x) occ(y, x) = grid.At(x, y) == Cell::kOccupied ? 255 : 0;
   }
-  const int r = static_cast<int>(std::ceil(l.robot.circumradius_m() / l.resolution_m));
+  const int r = static_cast<int>(std::ceil(radius_m / grid.resolution_m()));
   cv::Mat1b inflated;
   cv::dilate(occ, inflated,
              cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r + 1, 2 * r + 1)));
@@ -219,25 +220,29 @@ bool GoalReachable(const cv::Mat& pic, const Layout& l) {
   const auto blocked = [&](int x, int y) {
     return x < r || y < r || x >= w - r || y >= h - r || inflated(y, x) != 0;
   };
+  const CellIndex s = grid.WorldToCell(from);
+  if (!grid.InBounds(s) || blocked(s.x, s.y)) return seen;
+  std::deque<CellIndex> q{s};
+  seen[grid.Index(s.x, s.y)] = 1;
+  while (!q.empty()) {
+    const CellIndex c = q.front();
+    q.pop_front();
+    const CellIndex next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
+    for (const CellIndex& nb : next) {
+      if (!grid.InBounds(nb) || blocked(nb.x, nb.y) || seen[grid.Index(nb.x, nb.y)]) continue;
+      seen[grid.Index(nb.x, nb.y)] = 1;
+      q.push_back(nb);
+    }
+  }
+  return seen;
+}
+
+bool GoalReachable(const cv::Mat& pic, const Layout& l) {
+  const OccupancyGrid grid = Classify(pic, l);
   const CellIndex goal = grid.WorldToCell(l.goal);
   const auto reach = [&](const Vec2& from) {
-    const CellIndex s = grid.WorldToCell(from);
-    if (blocked(s.x, s.y) || blocked(goal.x, goal.y)) return false;
-    std::vector<char> seen(static_cast<std::size_t>(w * h), 0);
-    std::deque<CellIndex> q{s};
-    seen[grid.Index(s.x, s.y)] = 1;
-    while (!q.empty()) {
-      const CellIndex c = q.front();
-      q.pop_front();
-      if (c == goal) return true;
-      const CellIndex next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
-      for (const CellIndex& nb : next) {
-        if (!grid.InBounds(nb) || blocked(nb.x, nb.y) || seen[grid.Index(nb.x, nb.y)]) continue;
-        seen[grid.Index(nb.x, nb.y)] = 1;
-        q.push_back(nb);
-      }
-    }
-    return false;
+    return grid.InBounds(goal) &&
+           CentroidReachable(grid, l.robot.circumradius_m(), from)[grid.Index(goal.x, goal.y)];
   };
   return reach(l.evader_start.position()) && reach(l.pursuer_start.position());
 }

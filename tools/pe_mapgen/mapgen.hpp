@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "common/geometry.hpp"
+#include "common/grid.hpp"
 
 namespace pe::mapgen {
 
@@ -37,6 +39,11 @@ Generated Generate(Kind kind, std::uint64_t seed, const Layout& layout, int max_
 // start's centroid to the centre, vertices and edge midpoints of the other's triangle all hit an
 // obstacle (regardless of the vision range).
 bool GoalReachable(const cv::Mat& picture_bgr, const Layout& layout);
+// GoalReachable's test for any map: per cell (row-major, grid.Index), 1 where a robot of
+// circumradius radius_m reaches with its centroid from `from` (4-connected over the map
+// inflated by radius_m); all 0 when `from` itself is blocked.
+std::vector<std::uint8_t> CentroidReachable(const OccupancyGrid& grid, double radius_m,
+                                            const Vec2& from);
 bool StartsHidden(const cv::Mat& picture_bgr, const Layout& layout);
 
 // YAML for the picture (obstacles dark, obstacle_colours set).
