@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace pe::experiment {
 namespace {
 
@@ -31,6 +33,37 @@ TEST(Stats, BootstrapIntervalHoldsTheMeanStaysInRangeAndRepeats) {
   const Interval one = MeanInterval({5.0});
   EXPECT_EQ(one.low, 5.0);
   EXPECT_EQ(one.high, 5.0);
+}
+
+}  // namespace
+}  // namespace pe::experiment
+
+namespace pe::experiment {
+namespace {
+
+TEST(Stats, McNemarExactMatchesWorkedValues) {
+  // 0 vs 5 discordant pairs: 2 * (1/2)^5 = 0.0625.
+  EXPECT_NEAR(McNemarExactP(0, 5), 0.0625, 1e-12);
+  EXPECT_NEAR(McNemarExactP(5, 0), 0.0625, 1e-12);
+  // 1 vs 9: 2 * (1 + 10) / 1024.
+  EXPECT_NEAR(McNemarExactP(1, 9), 22.0 / 1024.0, 1e-12);
+  // 3 vs 7: 2 * (1 + 10 + 45 + 120) / 1024.
+  EXPECT_NEAR(McNemarExactP(3, 7), 352.0 / 1024.0, 1e-12);
+  EXPECT_EQ(McNemarExactP(4, 4), 1.0);  // capped
+  EXPECT_EQ(McNemarExactP(0, 0), 1.0);  // no discordant pair
+  // Large counts stay finite: 0 vs 2000 is tiny but not NaN.
+  EXPECT_GE(McNemarExactP(0, 2000), 0.0);
+  EXPECT_LT(McNemarExactP(0, 2000), 1e-300 + 1e-12);
+}
+
+TEST(Stats, WilsonOfHalfAndMedian) {
+  // 5 of 10: 95 % Wilson [0.2366, 0.7634].
+  const Interval i = WilsonInterval(5, 10);
+  EXPECT_NEAR(i.low, 0.2366, 1e-4);
+  EXPECT_NEAR(i.high, 0.7634, 1e-4);
+  EXPECT_DOUBLE_EQ(Median({3.0, 1.0, 2.0}), 2.0);
+  EXPECT_DOUBLE_EQ(Median({4.0, 1.0, 2.0, 3.0}), 2.5);
+  EXPECT_TRUE(std::isnan(Median({})));
 }
 
 }  // namespace

@@ -22,6 +22,7 @@
 #include "tools/pe_experiment/episode_record.hpp"
 #include "tools/pe_experiment/experiment_config.hpp"
 #include "tools/pe_experiment/figures.hpp"
+#include "tools/pe_experiment/parallel.hpp"
 #include "tools/pe_experiment/report.hpp"
 
 namespace {
@@ -125,34 +126,29 @@ int main(int argc, char** argv) {
       for (int i = 0; i < config.episodes; ++i) queue.push_back({s, config.first_seed + i});
     }
     std::vector<EpisodeRecord> records(queue.size());
-    std::atomic<std::size_t> next{0};
     std::mutex progress_mutex;
     int done = 0, evader_wins = 0, pursuer_wins = 0, other = 0;
     signal(SIGINT, OnSignal);
     signal(SIGTERM, OnSignal);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto worker = [&] {
-      while (!g_stop) {
-        const std::size_t k = next++;
-        if (k >= queue.size()) return;
-        records[k] = PlayEpisode(config, queue[k], scenarios[queue[k].scenario_index], work_root);
-        std::lock_guard<std::mutex> lock(progress_mutex);
-        ++done;
-        evader_wins += records[k].outcome == "evader_won";
-        pursuer_wins += records[k].outcome == "pursuer_won";
-        other += records[k].outcome != "evader_won" && records[k].outcome != "pursuer_won";
-        const double elapsed =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double left = elapsed / done * (queue.size() - done);
-        std::cerr << "\r[" << done << "/" << queue.size() << "] evader " << evader_wins
-                  << ", pursuer " << pursuer_wins << ", other " << other << "; "
-                  << static_cast<int>(elapsed) << " s elapsed, about " << static_cast<int>(left)
-                  << " s left   " << std::flush;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
-    for (auto& t : pool) t.join();
+    pe::experiment::ParallelFor(
+        queue.size(), jobs,
+        [&](std::size_t k) {
+          records[k] = PlayEpisode(config, queue[k], scenarios[queue[k].scenario_index], work_root);
+          std::lock_guard<std::mutex> lock(progress_mutex);
+          ++done;
+          evader_wins += records[k].outcome == "evader_won";
+          pursuer_wins += records[k].outcome == "pursuer_won";
+          other += records[k].outcome != "evader_won" && records[k].outcome != "pursuer_won";
+          const double elapsed =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+          const double left = elapsed / done * (queue.size() - done);
+          std::cerr << "\r[" << done << "/" << queue.size() << "] evader " << evader_wins
+                    << ", pursuer " << pursuer_wins << ", other " << other << "; "
+                    << static_cast<int>(elapsed) << " s elapsed, about " << static_cast<int>(left)
+                    << " s left   " << std::flush;
+        },
+        &g_stop);
     std::cerr << "\n";
     const double wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <random>
 
@@ -47,6 +48,26 @@ Interval MeanInterval(const std::vector<double>& samples) {
   r.low = means[static_cast<std::size_t>(0.025 * (kResamples - 1))];
   r.high = means[static_cast<std::size_t>(0.975 * (kResamples - 1))];
   return r;
+}
+
+double McNemarExactP(int only_a, int only_b) {
+  const int n = only_a + only_b;
+  if (n <= 0) return 1.0;
+  const int k = std::min(only_a, only_b);
+  // In logs: C(n, i) / 2^n underflows a double beyond n ~ 1000.
+  double tail = 0.0;
+  for (int i = 0; i <= k; ++i) {
+    tail += std::exp(std::lgamma(n + 1.0) - std::lgamma(i + 1.0) - std::lgamma(n - i + 1.0) -
+                     n * std::log(2.0));
+  }
+  return std::min(1.0, 2.0 * tail);
+}
+
+double Median(std::vector<double> samples) {
+  if (samples.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(samples.begin(), samples.end());
+  const std::size_t m = samples.size() / 2;
+  return samples.size() % 2 ? samples[m] : 0.5 * (samples[m - 1] + samples[m]);
 }
 
 }  // namespace pe::experiment
