@@ -8,3 +8,12 @@ pe_add_gtest(test_tools_episode recorded_episode_test.cpp
   LIBS pe_viewlib pe_test_support nlohmann_json::nlohmann_json opencv::imgcodecs opencv::videoio
   LABELS integration TIMEOUT 600)
 add_dependencies(test_tools_episode pe_log pe_view pe_run pe_sim pe_agent)
+
+# pe_bench_chase: the start sampler, goal placement and cells in-process; the real command on a
+# small grid (two cells of two short episodes, -j 2 and -j 1).
+pe_add_gtest(test_bench_chase_unit bench_chase_starts_test.cpp
+  LIBS pe_bench_chase_lib pe_mapio pe_test_support)
+pe_add_gtest(test_bench_chase bench_chase_test.cpp
+  LIBS pe_test_support nlohmann_json::nlohmann_json
+  LABELS integration TIMEOUT 600)
+add_dependencies(test_bench_chase pe_bench_chase pe_sim pe_agent)
