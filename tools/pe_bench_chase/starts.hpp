@@ -22,8 +22,12 @@ struct ChaseStart {
 };
 
 struct StartRules {
-  TriangleShape robot;                         // both robots' footprint (18 x 12 in)
-  double margin_m = 3.0 * kMetresPerInch;      // free space: circumradius + this of clearance
+  TriangleShape robot;  // both robots' footprint (18 x 12 in)
+  // Free space: clearance of circumradius + margin_m round the centroid. 18 in: the range sensors'
+  // reach (18 in from the apex) stays clear while the robot turns on the spot, so that Algorithm 2
+  // does not fight its first turn (with 3 in, evaders that started next to a wall were stuck for
+  // their first 3 s, both kinds, arena seed 2 of the smoke run).
+  double margin_m = 18.0 * kMetresPerInch;
   double min_goal_m = 300.0 * kMetresPerInch;  // goal at least this far from the evader
   double goal_cone_rad = kPi / 3;              // goal within this of straight away from the pursuer
   int max_tries = 20000;                       // draws before giving up on a seed
