@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "agent/behaviour/evader.hpp"
+#include "tests/behaviour/test_rooms.hpp"
 
 namespace pe::behaviour {
 namespace {
@@ -13,13 +14,7 @@ Vec2 In(double x, double y) { return {x * kIn, y * kIn}; }
 
 OccupancyGrid Room() {
   // 300 x 300 in, known, with a wall in the middle to hide behind.
-  OccupancyGrid g(300, 300, kIn, Vec2::Zero(), Cell::kFree);
-  for (int k = 0; k < 300; ++k) {
-    g.Set(k, 0, Cell::kOccupied);
-    g.Set(k, 299, Cell::kOccupied);
-    g.Set(0, k, Cell::kOccupied);
-    g.Set(299, k, Cell::kOccupied);
-  }
+  OccupancyGrid g = test_rooms::WalledRoom(300, 300, Cell::kFree);
   for (int y = 100; y < 200; ++y) g.Set(150, y, Cell::kOccupied);
   return g;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "agent/behaviour/naive_pursuer.hpp"
+#include "tests/behaviour/test_rooms.hpp"
 
 namespace pe::behaviour {
 namespace {
@@ -10,18 +11,7 @@ namespace {
 constexpr double kIn = kMetresPerInch;
 constexpr double kTick = 0.05;  // 20 Hz
 
-OccupancyGrid Room(int w, int h, Cell fill) {
-  OccupancyGrid g(w, h, kIn, Vec2::Zero(), fill);
-  for (int x = 0; x < w; ++x) {
-    g.Set(x, 0, Cell::kOccupied);
-    g.Set(x, h - 1, Cell::kOccupied);
-  }
-  for (int y = 0; y < h; ++y) {
-    g.Set(0, y, Cell::kOccupied);
-    g.Set(w - 1, y, Cell::kOccupied);
-  }
-  return g;
-}
+using test_rooms::WalledRoom;
 
 Vec2 In(double x, double y) { return {x * kIn, y * kIn}; }
 
@@ -33,7 +23,7 @@ class NaivePursuerTest : public ::testing::Test {
     return pursuer_.Step(in);
   }
 
-  OccupancyGrid belief_ = Room(300, 300, Cell::kUnknown);
+  OccupancyGrid belief_ = WalledRoom(300, 300, Cell::kUnknown);
   Pose2 pose_{In(30, 30).x(), In(30, 30).y(), 0.0};
   NaivePursuerBehaviour pursuer_;
 };
