@@ -146,6 +146,36 @@ AgentConfig FromView(const YamlView& root) {
         b.Double("smart_seeding_timeout_s", kTiny, 120.0, r.smart_seeding_timeout_s);
     r.resume_after_s = b.Double("resume_after_s", kTiny, 120.0, r.resume_after_s);
     r.evade_radius_m = b.Double("evade_radius_m", 0.0, 100.0, r.evade_radius_m);
+    if (b.Has("pursuer_kind")) {
+      const std::string k = b.String("pursuer_kind");
+      if (k == "paper") {
+        r.pursuer_kind = PursuerKind::kPaper;
+      } else if (k == "naive") {
+        r.pursuer_kind = PursuerKind::kNaive;
+      } else {
+        b.Fail("pursuer_kind", "expected 'paper' or 'naive', got '" + k + "'");
+      }
+    }
+    if (b.Has("evader_intent")) {
+      const std::string k = b.String("evader_intent");
+      if (k == "goal") {
+        r.evader_intent = EvaderIntent::kGoal;
+      } else if (k == "survive") {
+        r.evader_intent = EvaderIntent::kSurvive;
+      } else {
+        b.Fail("evader_intent", "expected 'goal' or 'survive', got '" + k + "'");
+      }
+    }
+    if (b.Has("evader_kind")) {
+      const std::string k = b.String("evader_kind");
+      if (k == "paper") {
+        r.evader_kind = EvaderKind::kPaper;
+      } else if (k == "direct") {
+        r.evader_kind = EvaderKind::kDirect;
+      } else {
+        b.Fail("evader_kind", "expected 'paper' or 'direct', got '" + k + "'");
+      }
+    }
   }
   if (root.Has("watchdog")) {
     const YamlView d = root.Child("watchdog");
@@ -164,6 +194,18 @@ std::string RoleName(Role role) { return role == Role::kPursuer ? "pursuer" : "e
 
 std::string BudgetName(PlannerBudget budget) {
   return budget == PlannerBudget::kCycles ? "cycles" : "time";
+}
+
+std::string PursuerKindName(PursuerKind kind) {
+  return kind == PursuerKind::kPaper ? "paper" : "naive";
+}
+
+std::string EvaderIntentName(EvaderIntent intent) {
+  return intent == EvaderIntent::kGoal ? "goal" : "survive";
+}
+
+std::string EvaderKindName(EvaderKind kind) {
+  return kind == EvaderKind::kPaper ? "paper" : "direct";
 }
 
 Role ParseRole(const std::string& name, const std::string& where) {
@@ -276,6 +318,9 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "smart_seeding_timeout_s" << YAML::Value << b.smart_seeding_timeout_s;
   out << YAML::Key << "resume_after_s" << YAML::Value << b.resume_after_s;
   out << YAML::Key << "evade_radius_m" << YAML::Value << b.evade_radius_m;
+  out << YAML::Key << "pursuer_kind" << YAML::Value << PursuerKindName(b.pursuer_kind);
+  out << YAML::Key << "evader_intent" << YAML::Value << EvaderIntentName(b.evader_intent);
+  out << YAML::Key << "evader_kind" << YAML::Value << EvaderKindName(b.evader_kind);
   out << YAML::EndMap;
 
   out << YAML::Key << "watchdog" << YAML::Value << YAML::BeginMap;

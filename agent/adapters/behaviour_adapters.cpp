@@ -36,6 +36,31 @@ BehaviourDecision ToDecision(const behaviour::BehaviourOutput& out) {
   return d;
 }
 
+// The layer's view of this step (the other robot's sighting of class `wanted` in this frame).
+behaviour::BehaviourInput LayerInput(const BehaviourInput& in, RobotClass wanted) {
+  return {in.now_s,
+          in.pose,
+          in.belief,
+          SightingNow(in, wanted),
+          in.stuck,
+          in.target_reached,
+          in.target_unreachable};
+}
+
+// Final approach: the range sensors cannot tell the evader from a wall, and Algorithm 2 would
+// turn the pursuer away from the robot it is about to touch (seen: an evader parked in a corner
+// never caught).
+void FinalApproach(const behaviour::BehaviourInput& bin, bool pursuing, double approach_m,
+                   BehaviourDecision& d) {
+  if (bin.other_seen && pursuing && (*bin.other_seen - bin.pose.position()).norm() < approach_m) {
+    d.avoid_obstacles = false;
+  }
+}
+
+double ApproachM(const AgentConfig& c) {
+  return c.footprint.length_m + c.range_sensors[kRangeLeft].max_m;
+}
+
 }  // namespace
 
 behaviour::PursuerSettings PursuerSettingsFor(const AgentConfig& c) {
@@ -67,6 +92,26 @@ behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& c) {
   s.random_walk_s = c.control.random_walk_s;
   s.seed = c.seed ^ kEvaderSalt;
   s.flee = b.flee;
+  s.survive = b.evader_intent == EvaderIntent::kSurvive;
+  return s;
+}
+
+behaviour::NaivePursuerSettings NaivePursuerSettingsFor(const AgentConfig& c) {
+  behaviour::NaivePursuerSettings s;
+  s.seeds = SeedSettingsFor(c);
+  s.rechoose_hz = c.behaviour.rechoose_hz;
+  s.sight_lost_s = c.behaviour.sight_lost_s;
+  s.random_walk_s = c.control.random_walk_s;
+  s.seed = c.seed ^ kPursuerSalt;
+  return s;
+}
+
+behaviour::DirectEvaderSettings DirectEvaderSettingsFor(const AgentConfig& c) {
+  behaviour::DirectEvaderSettings s;
+  s.random_walk_s = c.control.random_walk_s;
+  s.world_min = Vec2(c.world.origin_x_m, c.world.origin_y_m);
+  s.world_max = s.world_min + Vec2(c.world.width_m, c.world.height_m);
+  s.margin_m = c.footprint.circumradius_m();
   return s;
 }
 
@@ -80,36 +125,39 @@ std::optional<Vec2> SightingNow(const BehaviourInput& in, RobotClass wanted) {
 }
 
 PursuerAdapter::PursuerAdapter(const AgentConfig& config)
-    : layer_(PursuerSettingsFor(config)),
-      approach_m_(config.footprint.length_m + config.range_sensors[kRangeLeft].max_m) {}
+    : layer_(PursuerSettingsFor(config)), approach_m_(ApproachM(config)) {}
 
 std::vector<std::string> PursuerAdapter::ModeNames() const {
   return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
 }
 
 BehaviourDecision PursuerAdapter::Decide(const BehaviourInput& in) {
-  const behaviour::BehaviourInput bin{in.now_s,
-                                      in.pose,
-                                      in.belief,
-                                      SightingNow(in, RobotClass::kEvader),
-                                      in.stuck,
-                                      in.target_reached,
-                                      in.target_unreachable};
+  const behaviour::BehaviourInput bin = LayerInput(in, RobotClass::kEvader);
   const behaviour::BehaviourOutput out = layer_.Step(bin);
   BehaviourDecision d = ToDecision(out);
-  // Final approach: the range sensors cannot tell the evader from a wall, and Algorithm 2 would
-  // turn the pursuer away from the robot it is about to touch (seen: an evader parked in a
-  // corner never caught).
-  if (bin.other_seen && out.mode == static_cast<int>(behaviour::PursuerMode::kPursue) &&
-      (*bin.other_seen - in.pose.position()).norm() < approach_m_) {
-    d.avoid_obstacles = false;
-  }
+  FinalApproach(bin, out.mode == static_cast<int>(behaviour::PursuerMode::kPursue), approach_m_, d);
   if (out.prediction) {
     const behaviour::Prediction& p = *out.prediction;
     d.prediction = p.point;
     d.prediction_pattern = std::string(behaviour::PatternName(p.pattern));
     d.prediction_target_t_s = in.now_s + (p.speed_mps > 1e-9 ? p.distance_m / p.speed_mps : 0.0);
   }
+  return d;
+}
+
+NaivePursuerAdapter::NaivePursuerAdapter(const AgentConfig& config)
+    : layer_(NaivePursuerSettingsFor(config)), approach_m_(ApproachM(config)) {}
+
+std::vector<std::string> NaivePursuerAdapter::ModeNames() const {
+  return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
+}
+
+BehaviourDecision NaivePursuerAdapter::Decide(const BehaviourInput& in) {
+  const behaviour::BehaviourInput bin = LayerInput(in, RobotClass::kEvader);
+  const behaviour::BehaviourOutput out = layer_.Step(bin);
+  BehaviourDecision d = ToDecision(out);
+  FinalApproach(bin, out.mode == static_cast<int>(behaviour::NaivePursuerMode::kPursue),
+                approach_m_, d);
   return d;
 }
 
@@ -121,14 +169,21 @@ std::vector<std::string> EvaderAdapter::ModeNames() const {
 }
 
 BehaviourDecision EvaderAdapter::Decide(const BehaviourInput& in) {
-  const behaviour::BehaviourInput bin{in.now_s,
-                                      in.pose,
-                                      in.belief,
-                                      SightingNow(in, RobotClass::kPursuer),
-                                      in.stuck,
-                                      in.target_reached,
-                                      in.target_unreachable};
-  return ToDecision(layer_.Step(bin));
+  return ToDecision(layer_.Step(LayerInput(in, RobotClass::kPursuer)));
+}
+
+DirectEvaderAdapter::DirectEvaderAdapter(const AgentConfig& config)
+    : layer_(config.behaviour.evader_intent == EvaderIntent::kSurvive
+                 ? std::nullopt
+                 : std::optional<Vec2>(GoalOf(config)),
+             DirectEvaderSettingsFor(config)) {}
+
+std::vector<std::string> DirectEvaderAdapter::ModeNames() const {
+  return {layer_.ModeNames().begin(), layer_.ModeNames().end()};
+}
+
+BehaviourDecision DirectEvaderAdapter::Decide(const BehaviourInput& in) {
+  return ToDecision(layer_.Step(LayerInput(in, RobotClass::kPursuer)));
 }
 
 }  // namespace pe::agent

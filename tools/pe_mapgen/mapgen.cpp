@@ -1,8 +1,10 @@
 #include "tools/pe_mapgen/mapgen.hpp"
 
 #include <algorithm>
+#include <deque>
 #include <functional>
 #include <limits>
+#include <utility>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <queue>
@@ -210,14 +212,16 @@ cv::Mat Draw(Kind kind, std::uint64_t seed, const Layout& l) {
 // sufficient condition for a drivable one.
 class InflatedMap {
  public:
-  InflatedMap(const cv::Mat& pic, const Layout& l) : grid_(Classify(pic, l)) {
+  InflatedMap(const cv::Mat& pic, const Layout& l)
+      : InflatedMap(Classify(pic, l), l.robot.circumradius_m()) {}
+  InflatedMap(OccupancyGrid grid, double radius_m) : grid_(std::move(grid)) {
     const int w = grid_.width();
     const int h = grid_.height();
     cv::Mat1b occ(h, w, static_cast<unsigned char>(0));
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) occ(y, x) = grid_.At(x, y) == Cell::kOccupied ? 255 : 0;
     }
-    r_ = static_cast<int>(std::ceil(l.robot.circumradius_m() / l.resolution_m));
+    r_ = static_cast<int>(std::ceil(radius_m / grid_.resolution_m()));
     cv::dilate(occ, inflated_,
                cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * r_ + 1, 2 * r_ + 1)));
   }
@@ -228,6 +232,26 @@ class InflatedMap {
   bool Blocked(int x, int y) const {
     return x < r_ || y < r_ || x >= grid_.width() - r_ || y >= grid_.height() - r_ ||
            inflated_(y, x) != 0;
+  }
+
+  // Per cell (row-major, grid.Index): 1 where the centroid can go from `from`, 4-connected.
+  std::vector<std::uint8_t> Reachable(const Vec2& from) const {
+    std::vector<std::uint8_t> seen(grid_.cells().size(), 0);
+    const CellIndex s = grid_.WorldToCell(from);
+    if (!grid_.InBounds(s) || Blocked(s.x, s.y)) return seen;
+    std::deque<CellIndex> q{s};
+    seen[grid_.Index(s.x, s.y)] = 1;
+    while (!q.empty()) {
+      const CellIndex c = q.front();
+      q.pop_front();
+      const CellIndex next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
+      for (const CellIndex& nb : next) {
+        if (!grid_.InBounds(nb) || Blocked(nb.x, nb.y) || seen[grid_.Index(nb.x, nb.y)]) continue;
+        seen[grid_.Index(nb.x, nb.y)] = 1;
+        q.push_back(nb);
+      }
+    }
+    return seen;
   }
 
   // Shortest centroid path (cells, from `from` to `to`; empty when there is none): 8-connected
@@ -286,6 +310,11 @@ class InflatedMap {
 };
 
 }  // namespace
+
+std::vector<std::uint8_t> CentroidReachable(const OccupancyGrid& grid, double radius_m,
+                                            const Vec2& from) {
+  return InflatedMap(grid, radius_m).Reachable(from);
+}
 
 bool GoalReachable(const cv::Mat& pic, const Layout& l) {
   const InflatedMap map(pic, l);

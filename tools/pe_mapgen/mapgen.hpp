@@ -5,8 +5,10 @@
 #include <cstdint>
 #include <opencv2/core.hpp>
 #include <string>
+#include <vector>
 
 #include "common/geometry.hpp"
+#include "common/grid.hpp"
 
 namespace pe::mapgen {
 
@@ -43,6 +45,11 @@ Generated Generate(Kind kind, std::uint64_t seed, const Layout& layout, int max_
 // evader's shortest centroid path to the goal over that same inflated map (8-connected, Euclidean
 // step costs, no corner cutting) passes within layout.centre_radius_m of the map's centre.
 bool GoalReachable(const cv::Mat& picture_bgr, const Layout& layout);
+// GoalReachable's test for any map: per cell (row-major, grid.Index), 1 where a robot of
+// circumradius radius_m reaches with its centroid from `from` (4-connected over the map
+// inflated by radius_m); all 0 when `from` itself is blocked.
+std::vector<std::uint8_t> CentroidReachable(const OccupancyGrid& grid, double radius_m,
+                                            const Vec2& from);
 bool StartsHidden(const cv::Mat& picture_bgr, const Layout& layout);
 bool PassesCentre(const cv::Mat& picture_bgr, const Layout& layout);
 // The closest distance (m) of that path's cell centres to the map's centre; infinity when the goal
