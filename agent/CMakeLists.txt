@@ -19,6 +19,7 @@ add_library(pe_agent_core STATIC
   watchdog.cpp
   policies/policy.cpp
   reactive/body_guard.cpp
+  reactive/known_obstacles.cpp
   reactive/obstacle_avoidance.cpp
   reactive/random_walk.cpp
   reactive/pure_pursuit.cpp

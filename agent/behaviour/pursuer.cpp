@@ -31,8 +31,14 @@ BehaviourOutput PursuerBehaviour::Step(const BehaviourInput& in) {
   if (mode_ == PursuerMode::kRandomWalk) {
     if (in.now_s < random_walk_until_s_) return finish();
     // Walked enough: decide afresh, with a new seed (the old one may be what trapped us).
+    // A walk interrupts smart seeding, it does not restart it: its timeout keeps counting from
+    // when sight was lost (restarted, it never ran out while walks came every few seconds).
     const bool was_tracking = last_seen_s_ >= 0.0 && mode_before_walk_ != PursuerMode::kExplore;
+    const double searching_since_s = mode_since_s_;
     EnterSearch(was_tracking ? PursuerMode::kSmartSeeding : PursuerMode::kExplore, in.now_s);
+    if (was_tracking && mode_before_walk_ == PursuerMode::kSmartSeeding) {
+      mode_since_s_ = searching_since_s;
+    }
   } else if (in.stuck) {
     mode_before_walk_ = mode_;
     mode_ = PursuerMode::kRandomWalk;

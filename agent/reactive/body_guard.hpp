@@ -3,7 +3,7 @@
 // refuses a whole move that would overlap one, and a rear corner on an edge (which no range sensor
 // sees) froze the robot. A command whose next footprint (one period ahead) would overlap the
 // belief, while the present one does not, loses its turn, else its forward speed, whichever
-// leaves it free.
+// leaves it free and still moves; when neither does, the robot backs straight off.
 
 #include "agent/diff_drive.hpp"
 #include "agent/hal/motor_command.hpp"

@@ -7,6 +7,9 @@ namespace {
 
 bool Triggered(const RangeReading& r) { return r.distance_m > 0.0 && r.distance_m < r.max_m; }
 
+// Below this forward speed a command is a turn in place [m/s].
+constexpr double kSpinSpeedMps = 1e-6;
+
 }  // namespace
 
 double Algorithm2TurnDeg(double distance_m, double max_m) {
@@ -23,6 +26,13 @@ AvoidanceResult AvoidObstacles(const std::array<RangeReading, 3>& ranges,
   Twist twist = WheelsToTwist(ClampKeepTurn(desired), geometry);
 
   AvoidanceResult out;
+  // A turn in place is left alone: the sensors watch the way ahead of forward motion, and turning
+  // the robot back against the path's own spin each tick is a livelock (the robot stood turning
+  // to and fro for the whole stuck window, again and again).
+  if (std::abs(twist.v_mps) < kSpinSpeedMps) {
+    out.wheels = ClampKeepTurn(desired);
+    return out;
+  }
   out.centre_blocked = Triggered(ctr);
   const double turn_right = Algorithm2TurnDeg(right.distance_m, right.max_m);
   const double turn_left = Algorithm2TurnDeg(left.distance_m, left.max_m);

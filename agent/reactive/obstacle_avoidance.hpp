@@ -10,6 +10,9 @@
 //    forever, so it turns towards the freer side (larger d/R; a tie keeps the desired turn's
 //    direction, else left) by (R_ctr / d_ctr) * 2 degrees.
 // Readings d <= 0 (no valid echo) trigger nothing, as the paper's d_ctr > 0.
+// A turn in place (no forward or backward speed) is not overridden: the rules guard forward
+// motion, and turning a spinning robot back each tick livelocks it (the body guard keeps the
+// turning body off known obstacles).
 
 #include <array>
 

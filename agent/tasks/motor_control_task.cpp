@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "agent/reactive/body_guard.hpp"
+#include "agent/reactive/known_obstacles.hpp"
 #include "agent/reactive/obstacle_avoidance.hpp"
 #include "agent/reactive/pure_pursuit.hpp"
 #include "agent/state.hpp"
@@ -64,7 +65,13 @@ void MotorControlTask::Run(AgentState& state) {
   state.avoidance_active = false;
   // Backing off is a reverse move: the front range sensors say nothing about it.
   if (b.avoid_obstacles && !(b.random_walk && walk_.backing_up())) {
-    const AvoidanceResult r = AvoidObstacles(state.frame.ranges, desired, geometry_, period_s_);
+    // Following a feasible path, Algorithm 2 reacts only to what the map does not explain.
+    const bool on_feasible_path = following && state.path && state.path->feasible;
+    const AvoidanceResult r = AvoidObstacles(
+        on_feasible_path
+            ? UnexplainedReadings(state.frame.ranges, state.pose, footprint_, state.belief)
+            : state.frame.ranges,
+        desired, geometry_, period_s_);
     out = r.wheels;
     state.avoidance_active = r.overridden;
   }

@@ -63,6 +63,21 @@ TEST(ObstacleAvoidance, RightCloserTurnsLeftAndTheCloserSideWins) {
   EXPECT_NEAR((r.wheels.left + r.wheels.right) / 2.0, 0.5, 1e-12);  // forward speed kept
 }
 
+TEST(ObstacleAvoidance, ATurnInPlaceIsNotTurnedBack) {
+  // The path follower spins left towards its path with a wall close on the left: Algorithm 2
+  // turning it right each tick, and the follower left again, would hold it there for good.
+  const WheelSpeeds spin_left{-0.6, 0.6};
+  const AvoidanceResult r =
+      AvoidObstacles(Ranges(6 * kIn, 6 * kIn, 18 * kIn), spin_left, kGeom, kTickS);
+  EXPECT_FALSE(r.overridden);
+  EXPECT_EQ(r.wheels, spin_left);
+  // With any forward speed the rules apply as before.
+  const AvoidanceResult moving =
+      AvoidObstacles(Ranges(12 * kIn, 6 * kIn, 18 * kIn), {0.5, 0.7}, kGeom, kTickS);
+  EXPECT_TRUE(moving.overridden);
+  EXPECT_NEAR(moving.turn_deg, -6.0, 1e-12);
+}
+
 TEST(ObstacleAvoidance, OutputsStayNormalisedAndZeroReadingsAreIgnored) {
   const AvoidanceResult r =
       AvoidObstacles(Ranges(0.0, 0.5 * kIn, 18 * kIn), {1.0, 1.0}, kGeom, kTickS);
