@@ -18,6 +18,7 @@ add_library(pe_agent_core STATIC
   scheduler.cpp
   watchdog.cpp
   policies/policy.cpp
+  reactive/blocked_reflex.cpp
   reactive/body_guard.cpp
   reactive/known_obstacles.cpp
   reactive/obstacle_avoidance.cpp

@@ -125,6 +125,7 @@ AgentConfig FromView(const YamlView& root) {
     c.control.random_walk_s = k.Double("random_walk_s", kTiny, 600.0, c.control.random_walk_s);
     c.control.circle_radius_m = k.Double("circle_radius_m", 0.2, 100.0, c.control.circle_radius_m);
     c.control.turn_accel_rps2 = k.Double("turn_accel_rps2", kTiny, 1e4, c.control.turn_accel_rps2);
+    c.control.blocked_reflex = k.Bool("blocked_reflex", c.control.blocked_reflex);
   }
   if (root.Has("behaviour")) {
     const YamlView b = root.Child("behaviour");
@@ -299,6 +300,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "random_walk_s" << YAML::Value << c.control.random_walk_s;
   out << YAML::Key << "circle_radius_m" << YAML::Value << c.control.circle_radius_m;
   out << YAML::Key << "turn_accel_rps2" << YAML::Value << c.control.turn_accel_rps2;
+  out << YAML::Key << "blocked_reflex" << YAML::Value << c.control.blocked_reflex;
   out << YAML::EndMap;
 
   const BehaviourConfig& b = c.behaviour;

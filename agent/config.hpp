@@ -47,6 +47,7 @@
 //     turn_accel_rps2: 40            path following: largest change of commanded turn rate per
 //                                    second [rad/s^2], (0, 1e4] (2 rad/s per tick at 20 Hz; keeps
 //                                    a switch of best path from jerking the robot)
+//     blocked_reflex: true           held in place while commanded to move: try escape motions
 //   behaviour:                       the paper's behaviour layers (agent/behaviour/)
 //     prediction: true               pursuer: Algorithm 4 (false: pursue the last sighting)
 //     smart_seeding: true            pursuer: seeds round the last sighting (false: explore)
@@ -176,6 +177,7 @@ struct ControlConfig {
   double random_walk_s = 3.0;
   double circle_radius_m = 1.0;  // --policy circle
   double turn_accel_rps2 = 40.0;
+  bool blocked_reflex = true;
 };
 
 struct WatchdogConfig {

@@ -40,6 +40,28 @@ StuckFiring MotionAccount::Describe(const AgentState& state) const {
   return f;
 }
 
+void MotionAccount::CountCause(const AgentState& state, bool spinning, double dt_s) {
+  const BehaviourDecision& b = state.behaviour;
+  if (b.random_walk) {
+    causes_.random_walk_s += dt_s;
+  } else if (state.blocked_reflex_active) {
+    causes_.blocked_reflex_s += dt_s;
+  } else if (state.body_guard_active) {
+    causes_.body_guard_s += dt_s;
+  } else if (state.avoidance_active) {
+    causes_.avoidance_s += dt_s;
+  } else if (!b.goal && !b.open_loop) {
+    causes_.no_goal_s += dt_s;
+  } else if (state.path && !state.path->feasible) {
+    (state.path->first_blocked_knot == 0 ? causes_.infeasible_at_robot_s
+                                         : causes_.infeasible_path_s) += dt_s;
+  } else if (spinning) {
+    causes_.turning_in_place_s += dt_s;
+  } else {
+    causes_.other_s += dt_s;
+  }
+}
+
 void MotionAccount::Update(const AgentState& state) {
   const double now_s = state.now_s;
   const WheelSpeeds& w = state.wheels;
@@ -60,6 +82,8 @@ void MotionAccount::Update(const AgentState& state) {
   }
   was_holding_ = holding;
   stall_.Add(now_s, state.pose.position(), holding);
+  if (stall_.stalled_now()) CountCause(state, spinning, now_s - last_t_s_);
+  last_t_s_ = now_s;
 }
 
 }  // namespace pe::agent

@@ -29,6 +29,20 @@ struct StuckFiring {
   double goal_distance_m = 0.0;
 };
 
+// What the robot was doing at the end of each stalled window, in sensor seconds (one tick each):
+// the stall figure broken down by cause, for finding and fixing them.
+struct StallCauses {
+  double random_walk_s = 0.0;
+  double turning_in_place_s = 0.0;  // commanded a turn with no forward speed
+  double body_guard_s = 0.0;
+  double blocked_reflex_s = 0.0;       // held in place, trying escape motions
+  double avoidance_s = 0.0;            // Algorithm 2 overrode the command
+  double infeasible_at_robot_s = 0.0;  // the best path collides where the robot stands
+  double infeasible_path_s = 0.0;      // ... further on
+  double no_goal_s = 0.0;              // nothing to go to (stopped on purpose, not a hold)
+  double other_s = 0.0;                // moving forward as commanded, yet not getting anywhere
+};
+
 class MotionAccount {
  public:
   MotionAccount(double top_speed_mps, double window_s);
@@ -43,6 +57,7 @@ class MotionAccount {
   // [start, end] of each hold, in sensor time; the last one may still be open (end = its last
   // frame so far).
   const std::vector<std::pair<double, double>>& holds() const { return holds_; }
+  const StallCauses& stall_causes() const { return causes_; }
 
  private:
   struct Tick {
@@ -51,7 +66,11 @@ class MotionAccount {
   };
   StuckFiring Describe(const AgentState& state) const;
 
+  void CountCause(const AgentState& state, bool spinning, double dt_s);
+
   StallMeter stall_;
+  StallCauses causes_;
+  double last_t_s_ = 0.0;
   double window_s_;
   std::deque<Tick> recent_;  // the last window_s of ticks
   std::vector<StuckFiring> firings_;

@@ -53,6 +53,9 @@ struct PredictionRecord {
 struct PlannedPath {
   std::vector<Vec2> knots;
   bool feasible = true;
+  // Where an infeasible path first collides: 0 = at the robot (it cannot turn where it stands, or
+  // its first straight is blocked), k = the k-th knot's turn or segment; -1 when feasible.
+  int first_blocked_knot = -1;
   double cost = 0.0;
   std::int64_t cycles = 0;  // planning cycles run so far
 };
@@ -104,6 +107,7 @@ struct AgentState {
   double max_path_turn_rate_jump_rps = 0.0;
   bool avoidance_active = false;
   bool body_guard_active = false;  // motor control dropped part of a move that would hit the belief
+  bool blocked_reflex_active = false;  // the robot was held in place: escape motions
 
   // Outputs for the driver: set by the telemetry and belief tasks when a message is due.
   bool telemetry_due = false;

@@ -44,6 +44,16 @@ std::string SummaryJson(const Firmware& fw) {
   }
   j["stuck_events"] = firings;
   j["stalled_s"] = motion.stalled_s();
+  const StallCauses& sc = motion.stall_causes();
+  j["stall_causes_s"] = {{"random_walk", sc.random_walk_s},
+                         {"turning_in_place", sc.turning_in_place_s},
+                         {"body_guard", sc.body_guard_s},
+                         {"blocked_reflex", sc.blocked_reflex_s},
+                         {"avoidance", sc.avoidance_s},
+                         {"infeasible_at_robot", sc.infeasible_at_robot_s},
+                         {"infeasible_path", sc.infeasible_path_s},
+                         {"no_goal", sc.no_goal_s},
+                         {"other", sc.other_s}};
   nlohmann::ordered_json holds = nlohmann::ordered_json::array();
   for (const auto& [from_s, to_s] : motion.holds()) holds.push_back({from_s, to_s});
   j["holds_s"] = holds;

@@ -4,6 +4,7 @@
 //   {"robot_id", "role", "mode_time_s": {mode: s}, "first_sighting_s" (-1 if never),
 //    "predictions": [{"t_s", "target_t_s", "x_m", "y_m"}], "max_turn_rate_jump_rps",
 //    "max_path_turn_rate_jump_rps", "planner_cycles", "stuck_firings", "stalled_s" (odometry),
+//    "stall_causes_s": {cause: s} (what it was doing at the end of each stalled window),
 //    "holds_s": [[from, to]] (declared holds, sensor time), "stuck_events": [{"t_s", "x_m", "y_m",
 //    "mode", "avoidance_share", "guard_share", "spin_share", "infeasible_share",
 //    "goal_distance_m"}] (the first 1000 firings, shares of the detector's window),

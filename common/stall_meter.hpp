@@ -20,6 +20,8 @@ class StallMeter {
   void Add(double t_s, const Vec2& position, bool holding = false);
 
   double stalled_s() const { return stalled_s_; }
+  // The window ending at the last sample stalled (and overlapped no hold).
+  bool stalled_now() const { return stalled_now_; }
   double observed_s() const { return last_t_s_ - first_t_s_; }
 
  private:
@@ -36,6 +38,7 @@ class StallMeter {
   double first_t_s_ = 0.0;
   double last_t_s_ = 0.0;
   bool started_ = false;
+  bool stalled_now_ = false;
 };
 
 }  // namespace pe

@@ -46,6 +46,40 @@ void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid,
   }
 }
 
+void CloseNarrowGaps(const SensorFrame& frame, double max_gap_m, OccupancyGrid& grid,
+                     std::vector<CellIndex>* newly_occupied) {
+  const std::size_t n = frame.rays.size();
+  if (n < 2 || max_gap_m <= 0.0) return;
+  const Vec2 origin = frame.pose.position();
+  const double res = grid.resolution_m();
+  const auto hit_point = [&](const VisionRay& r) {
+    const double a = frame.pose.theta + r.angle_rad;
+    return Vec2(origin + r.distance_m * Vec2(std::cos(a), std::sin(a)));
+  };
+  // Neighbouring rays only (the last and the first are neighbours when the scan closes round).
+  const double span =
+      std::abs(WrapAngle(frame.rays.back().angle_rad - frame.rays.front().angle_rad));
+  const double step = std::abs(WrapAngle(frame.rays[1].angle_rad - frame.rays[0].angle_rad));
+  const std::size_t pairs = span <= 1.5 * step ? n : n - 1;
+  for (std::size_t i = 0; i < pairs; ++i) {
+    const VisionRay& r0 = frame.rays[i];
+    const VisionRay& r1 = frame.rays[(i + 1) % n];
+    if (r0.hit != RayHit::kObstacle || r1.hit != RayHit::kObstacle) continue;
+    const Vec2 a = hit_point(r0);
+    const Vec2 b = hit_point(r1);
+    const double len = (b - a).norm();
+    if (len >= max_gap_m) continue;
+    const int steps = static_cast<int>(std::ceil(2.0 * len / res));
+    for (int k = 0; k <= steps; ++k) {
+      const CellIndex c =
+          grid.WorldToCell(a + (b - a) * (steps ? static_cast<double>(k) / steps : 0.0));
+      if (!grid.InBounds(c) || grid.At(c) == Cell::kOccupied) continue;
+      grid.Set(c, Cell::kOccupied);
+      if (newly_occupied) newly_occupied->push_back(c);
+    }
+  }
+}
+
 void IntegrateRanges(const SensorFrame& frame, const TriangleShape& shape,
                      const std::optional<Vec2>& other, OccupancyGrid& grid,
                      std::vector<CellIndex>* newly_occupied) {
@@ -68,6 +102,7 @@ void IntegrateRanges(const SensorFrame& frame, const TriangleShape& shape,
 
 void MappingTask::Run(AgentState& state) {
   IntegrateRays(state.frame, state.belief, &state.occupied_log);
+  CloseNarrowGaps(state.frame, shape_.base_m, state.belief, &state.occupied_log);
   std::optional<Vec2> other;
   if (state.sees_other && !state.sightings.empty()) other = state.sightings.back().position;
   IntegrateRanges(state.frame, shape_, other, state.belief, &state.occupied_log);

@@ -21,6 +21,14 @@ namespace pe::agent {
 void IntegrateRays(const SensorFrame& frame, OccupancyGrid& grid,
                    std::vector<CellIndex>* newly_occupied = nullptr);
 
+// Two neighbouring vision rays that both hit obstacles less than max_gap_m apart (the robot's base
+// width) saw one surface, or two with a gap the robot cannot pass: the cells between the hit
+// points become occupied. Rays are 2 degrees apart, so a thin wall seen from afar or at a glancing
+// angle was marked as dots with holes between them, the planner sent the robot through the holes,
+// and every map update, as the wall filled in, made the path collide again at its mouth.
+void CloseNarrowGaps(const SensorFrame& frame, double max_gap_m, OccupancyGrid& grid,
+                     std::vector<CellIndex>* newly_occupied = nullptr);
+
 // Marks the range sensors' hits; `other` is where the robot seen in this frame is, if any.
 void IntegrateRanges(const SensorFrame& frame, const TriangleShape& shape,
                      const std::optional<Vec2>& other, OccupancyGrid& grid,

@@ -27,7 +27,9 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
       lookahead_m_(config.control.lookahead_m),
       max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
-      walk_(geometry_, config.seed ^ kSeedSalt) {}
+      walk_(geometry_, config.seed ^ kSeedSalt),
+      reflex_(geometry_),
+      blocked_reflex_(config.control.blocked_reflex) {}
 
 void MotorControlTask::Run(AgentState& state) {
   walk_.RecordTrail(state.pose.position());
@@ -80,11 +82,14 @@ void MotorControlTask::Run(AgentState& state) {
                   : GuardBody(state.belief, state.pose, footprint_, geometry_, period_s_, out);
   state.body_guard_active = !(guarded == out);
   out = guarded;
+  if (!b.open_loop && blocked_reflex_) out = reflex_.Step(state.now_s, state.pose, out);
+  state.blocked_reflex_active = reflex_.active();
   state.wheels = out;
 
   const double turn = WheelsToTwist(out, geometry_).omega_rps;
   // The path's own smoothness: reactive overrides (Algorithm 2, the body guard) are left out.
-  const bool path_tick = following && !state.avoidance_active && !state.body_guard_active;
+  const bool path_tick = following && !state.avoidance_active && !state.body_guard_active &&
+                         !state.blocked_reflex_active;
   if (have_last_turn_) {
     const double jump = std::abs(turn - state.turn_rate_cmd_rps);
     state.max_turn_rate_jump_rps = std::max(state.max_turn_rate_jump_rps, jump);

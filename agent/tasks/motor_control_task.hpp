@@ -7,10 +7,12 @@
 // (control.turn_accel_rps2), so that a switch to a new best path does not jerk the robot;
 // Algorithm 2, the random walk and policies are not (they must react at once). Last, every
 // command but a policy's keeps the body's corners off known obstacles (reactive/body_guard.hpp).
-// The walk itself is reactive/random_walk.hpp.
+// The walk itself is reactive/random_walk.hpp. A robot held by something it does not know gets
+// out by reactive/blocked_reflex.hpp.
 
 #include "agent/config.hpp"
 #include "agent/diff_drive.hpp"
+#include "agent/reactive/blocked_reflex.hpp"
 #include "agent/reactive/random_walk.hpp"
 #include "agent/task.hpp"
 #include "agent/tasks/stuck_detector.hpp"
@@ -32,6 +34,8 @@ class MotorControlTask : public Task {
   double max_turn_step_rps_;  // path following: largest turn-rate change per run
   StuckDetector stuck_;
   RandomWalk walk_;
+  BlockedReflex reflex_;
+  bool blocked_reflex_;
   bool have_last_turn_ = false;
   bool last_was_path_ = false;  // the last command came from path/goal following, unmodified
 };

@@ -1,5 +1,8 @@
 #include "agent/tasks/planner_task.hpp"
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <span>
 
 #include "agent/state.hpp"
@@ -63,6 +66,11 @@ void PlannerTask::Run(AgentState& state) {
   PlannedPath out;
   out.knots.assign(best.knots.begin(), best.knots.begin() + best.size);
   out.feasible = !best.collides;
+  if (best.collides) {
+    const int seg = best.first_blocked_segment < 0 ? best.size : best.first_blocked_segment;
+    const int turn = best.first_blocked_turn < 0 ? best.size : best.first_blocked_turn;
+    out.first_blocked_knot = std::min(seg, turn);
+  }
   out.cost = best.cost;
   out.cycles = static_cast<std::int64_t>(planner_.stats().cycles);
   state.planner_cycles = out.cycles;

@@ -86,6 +86,35 @@ TEST(Mapping, RobotHitsAreNotObstaclesAndKnownObstaclesStay) {
   EXPECT_EQ(g.At(15, 10), Cell::kOccupied);
 }
 
+// Two obstacle rays 2 degrees apart from (10.5, 10.5) in, along +x, hitting at `distance_in`.
+SensorFrame TwoRays(double distance_in, RayHit second = RayHit::kObstacle) {
+  SensorFrame f = OneRay(0.0, distance_in * kIn, RayHit::kObstacle);
+  VisionRay r = f.rays[0];
+  r.angle_rad = DegToRad(2.0);
+  r.hit = second;
+  f.rays.push_back(r);
+  return f;
+}
+
+TEST(Mapping, AGapBetweenNeighbouringHitsNarrowerThanTheRobotIsClosed) {
+  // At 150 in the two hit points are 5.2 in apart: a wall seen as dots, closed between them.
+  OccupancyGrid g(400, 400, kIn, Vec2::Zero());
+  std::vector<CellIndex> added;
+  CloseNarrowGaps(TwoRays(150.0), 12 * kIn, g, &added);
+  EXPECT_GE(added.size(), 4u);
+  const Vec2 mid = Vec2(10.5 * kIn, 10.5 * kIn) +
+                   150.0 * kIn * Vec2(std::cos(DegToRad(1.0)), std::sin(DegToRad(1.0)));
+  EXPECT_EQ(g.At(g.WorldToCell(mid)), Cell::kOccupied);
+  // At 400 in they are 14 in apart: a gap the robot may pass, left open.
+  OccupancyGrid wide(800, 800, kIn, Vec2::Zero());
+  CloseNarrowGaps(TwoRays(400.0), 12 * kIn, wide);
+  for (Cell c : wide.cells()) EXPECT_NE(c, Cell::kOccupied);
+  // A robot is not an obstacle: nothing is drawn to it.
+  OccupancyGrid robot(400, 400, kIn, Vec2::Zero());
+  CloseNarrowGaps(TwoRays(150.0, RayHit::kRobot), 12 * kIn, robot);
+  for (Cell c : robot.cells()) EXPECT_NE(c, Cell::kOccupied);
+}
+
 TEST(Mapping, AFullScanOfAWallMarksTheWall) {
   AgentConfig c = fake::TestConfig(Role::kPursuer, "pursuer");
   fake::TestWorld w = fake::EmptyWorld(c);

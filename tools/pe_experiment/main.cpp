@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
   int episodes = 0;
   std::int64_t first_seed = -1;
   bool no_prediction = false, no_smart_seeding = false, no_flee = false;
+  std::vector<std::string> sets;
   app.add_option("experiment", experiment_path, "Experiment YAML file")->capture_default_str();
   app.add_option("-j,--jobs", jobs, "Episodes in parallel")
       ->check(CLI::Range(1, 256))
@@ -102,6 +103,7 @@ int main(int argc, char** argv) {
                  "First episode seed (default: the file's); the held-out range is "
                  "maps/experiments/README.md's")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 30));
+  app.add_option("--set", sets, "Agent setting for every episode, section.key=value (repeatable)");
   app.add_flag("--no-prediction", no_prediction, "Ablation: the pursuer does not predict");
   app.add_flag("--no-smart-seeding", no_smart_seeding, "Ablation: no seeding at the last sighting");
   app.add_flag("--no-flee", no_flee, "Ablation: the evader never flees");
@@ -116,6 +118,13 @@ int main(int argc, char** argv) {
     pe::experiment::ExperimentConfig config = pe::experiment::LoadExperimentConfig(experiment_path);
     if (episodes > 0) config.episodes = episodes;
     if (first_seed >= 0) config.first_seed = first_seed;
+    for (const std::string& kv : sets) {
+      const std::size_t eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw pe::InputError("--set " + kv + ": expected section.key=value");
+      }
+      config.agent_settings[kv.substr(0, eq)] = kv.substr(eq + 1);
+    }
     if (no_prediction) config.prediction = false;
     if (no_smart_seeding) config.smart_seeding = false;
     if (no_flee) config.flee = false;
