@@ -111,6 +111,7 @@ AgentConfig FromView(const YamlView& root) {
       }
     }
     c.planner.flee_weight = p.Double("flee_weight", 0.0, 100.0, c.planner.flee_weight);
+    c.planner.flee_horizon_m = p.Double("flee_horizon_m", kTiny, 50.0, c.planner.flee_horizon_m);
     c.planner.unreachable_after_s =
         p.Double("unreachable_after_s", kTiny, 600.0, c.planner.unreachable_after_s);
     c.planner.clearance_margin_m =
@@ -133,6 +134,7 @@ AgentConfig FromView(const YamlView& root) {
     r.prediction = b.Bool("prediction", r.prediction);
     r.smart_seeding = b.Bool("smart_seeding", r.smart_seeding);
     r.flee = b.Bool("flee", r.flee);
+    r.evade = b.Bool("evade", r.evade);
     r.explore_seeds = b.Int("explore_seeds", 1, 4096, r.explore_seeds);
     r.seed_rays = b.Int("seed_rays", 4, 3600, r.seed_rays);
     r.seed_range_m = b.Double("seed_range_m", kTiny, 100.0, r.seed_range_m);
@@ -289,6 +291,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "time_budget_ms" << YAML::Value << c.planner.time_budget_ms;
   out << YAML::Key << "budget" << YAML::Value << BudgetName(c.planner.budget);
   out << YAML::Key << "flee_weight" << YAML::Value << c.planner.flee_weight;
+  out << YAML::Key << "flee_horizon_m" << YAML::Value << c.planner.flee_horizon_m;
   out << YAML::Key << "unreachable_after_s" << YAML::Value << c.planner.unreachable_after_s;
   out << YAML::Key << "clearance_margin_m" << YAML::Value << c.planner.clearance_margin_m;
   out << YAML::EndMap;
@@ -308,6 +311,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "prediction" << YAML::Value << b.prediction;
   out << YAML::Key << "smart_seeding" << YAML::Value << b.smart_seeding;
   out << YAML::Key << "flee" << YAML::Value << b.flee;
+  out << YAML::Key << "evade" << YAML::Value << b.evade;
   out << YAML::Key << "explore_seeds" << YAML::Value << b.explore_seeds;
   out << YAML::Key << "seed_rays" << YAML::Value << b.seed_rays;
   out << YAML::Key << "seed_range_m" << YAML::Value << b.seed_range_m;

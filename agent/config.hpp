@@ -34,7 +34,10 @@
 //     time_budget_ms: 5              wall time per planner run (budget: time), [0, 1000]
 //     budget: cycles | time          cycles: deterministic (lockstep); time: real-time runs only
 //     flee_weight: 2.0               flee: F gets -flee_weight x (apex arc at the first knots)
-//                                    [m per m of arc], [0, 100] (DESIGN.md section 10)
+//                                    [m per m of arc], [0, 100] (DESIGN.md section 10), paid only
+//                                    as far as the path hides from the pursuer within
+//     flee_horizon_m: 3.048          ... this distance along it [m], (0, 50], and leaves away
+//                                    from it (agent/planner/flee_term.hpp)
 //     unreachable_after_s: 3         best path colliding this long: goal unreachable, (0, 600]
 //     clearance_margin_m: 0.05       room kept beyond the robot's swept footprint [m], [0, 0.2]:
 //                                    path following cuts corners by about this much
@@ -52,6 +55,7 @@
 //     prediction: true               pursuer: Algorithm 4 (false: pursue the last sighting)
 //     smart_seeding: true            pursuer: seeds round the last sighting (false: explore)
 //     flee: true                     evader: flee mode (false: straight to evade when seen)
+//     evade: true                    evader: evade mode (false: back to the goal once unseen)
 //     explore_seeds: 256             Algorithm 3 seeds per choice (explore, evade), [1, 4096]
 //     seed_rays: 180                 rays per seed, [4, 3600]
 //     seed_range_m: 6.096            ray length cap [m] (vision range), (0, 100]
@@ -145,6 +149,7 @@ struct PlannerConfig {
   double time_budget_ms = 5.0;
   PlannerBudget budget = PlannerBudget::kCycles;
   double flee_weight = 2.0;
+  double flee_horizon_m = 120.0 * kMetresPerInch;
   double unreachable_after_s = 3.0;
   double clearance_margin_m = 0.05;
 };
@@ -153,6 +158,7 @@ struct BehaviourConfig {
   bool prediction = true;
   bool smart_seeding = true;
   bool flee = true;
+  bool evade = true;
   int explore_seeds = 256;
   int seed_rays = 180;
   double seed_range_m = 240.0 * kMetresPerInch;

@@ -28,6 +28,7 @@ struct BehaviourDecision {
   std::string mode = "idle";
   std::optional<Vec2> goal;
   bool flee = false;         // the planner should reward an immediate turn
+  std::optional<Vec2> threat;  // flee: where the pursuer was last seen (the turn must hide from it)
   bool random_walk = false;  // reactive wandering overrides the path
   // A deliberate stop (an evader waiting at its hiding point): not a stall (common/stall_meter).
   bool hold = false;

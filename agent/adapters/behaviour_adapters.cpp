@@ -31,6 +31,7 @@ BehaviourDecision ToDecision(const behaviour::BehaviourOutput& out) {
   d.mode = std::string(out.mode_name);
   d.goal = out.goal;
   d.flee = out.flee;
+  d.threat = out.threat;
   d.random_walk = out.random_walk;
   d.hold = out.hold;
   return d;
@@ -92,6 +93,7 @@ behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& c) {
   s.random_walk_s = c.control.random_walk_s;
   s.seed = c.seed ^ kEvaderSalt;
   s.flee = b.flee;
+  s.evade = b.evade;
   s.survive = b.evader_intent == EvaderIntent::kSurvive;
   return s;
 }

@@ -16,7 +16,10 @@ EvaderBehaviour::EvaderBehaviour(const Vec2& goal, const EvaderSettings& setting
 }
 
 BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
-  if (in.other_seen) last_seen_s_ = in.now_s;
+  if (in.other_seen) {
+    last_seen_s_ = in.now_s;
+    last_seen_at_ = *in.other_seen;
+  }
   const auto finish = [&] {
     clock_.Update(in.now_s, static_cast<int>(mode_));
     return Output();
@@ -39,14 +42,14 @@ BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
   const double unseen_s = last_seen_s_ < 0.0 ? 1e300 : in.now_s - last_seen_s_;
   switch (mode_) {
     case EvaderMode::kGoToGoal:
-      if (threat) {
+      if (threat && (settings_.flee || settings_.evade)) {
         mode_ = settings_.flee ? EvaderMode::kFlee : EvaderMode::kEvade;
         hide_.reset();
       }
       break;
     case EvaderMode::kFlee:
       if (!in.other_seen && unseen_s >= settings_.sight_lost_s) {
-        mode_ = EvaderMode::kEvade;
+        mode_ = settings_.evade ? EvaderMode::kEvade : EvaderMode::kGoToGoal;
         hide_.reset();
       }
       break;
@@ -102,6 +105,7 @@ BehaviourOutput EvaderBehaviour::Output() const {
     out.goal = goal_;  // survive: still the flee's heading; evade with nowhere to hide holds
   }
   out.flee = mode_ == EvaderMode::kFlee;
+  if (out.flee) out.threat = last_seen_at_;
   out.random_walk = mode_ == EvaderMode::kRandomWalk;
   out.hold = hiding_;
   return out;

@@ -40,6 +40,9 @@ struct EvaderSettings {
   // Ablation switch (on in the paper). Off: the evader never flees; a threat sends it straight
   // to evade (go_to_goal -> evade, evade stays evade while the threat lasts).
   bool flee = true;
+  // Ablation switch (on in the paper). Off: once sight is broken the evader goes back to its goal
+  // (survive: holds) instead of hiding at the least visible point.
+  bool evade = true;
   // Intent survive (pe_bench_chase): no goal to reach, only the time limit to last. The evader
   // starts in evade and never resumes the goal: it flees while it sees the pursuer (any sighting
   // is a threat; the goal is only flee's heading) and hides at the least visible point
@@ -76,6 +79,7 @@ class EvaderBehaviour {
   EvaderMode mode_ = EvaderMode::kGoToGoal;
   EvaderMode mode_before_walk_ = EvaderMode::kGoToGoal;
   double last_seen_s_ = -1.0;
+  std::optional<Vec2> last_seen_at_;  // where the pursuer was last seen
   double random_walk_until_s_ = 0.0;
   std::optional<Vec2> hide_;
   double hide_score_ = 0.0;

@@ -34,6 +34,7 @@ struct BehaviourOutput {
   std::string_view mode_name;            // the same, as a name ("explore", "flee", ...)
   std::optional<Vec2> goal;              // the planner's goal; absent: keep still / no goal yet
   bool flee = false;                     // the planner should reward an immediate turn
+  std::optional<Vec2> threat;            // flee: where the pursuer was last seen
   bool random_walk = false;              // reactive wandering overrides the path
   bool hold = false;                     // a deliberate stop (not a stall): waiting in hiding
   std::optional<Prediction> prediction;  // the pursuer's prediction (point, pattern), telemetry

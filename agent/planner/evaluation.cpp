@@ -20,7 +20,13 @@ Evaluation::Evaluation(double collision_weight, double arc_weight, double penetr
     : collision_weight_(collision_weight),
       arc_weight_(arc_weight),
       penetration_weight_(penetration_weight) {
-  flee_term_ = AddTerm(std::make_shared<EarlyTurnTerm>(flee_knots), 0.0);
+  default_flee_term_ = std::make_shared<EarlyTurnTerm>(flee_knots);
+  flee_term_ = AddTerm(default_flee_term_, 0.0);
+}
+
+void Evaluation::set_flee_term(std::shared_ptr<const Term> term) {
+  terms_[flee_term_].term = term ? std::move(term) : default_flee_term_;
+  ++version_;
 }
 
 void Evaluation::set_collision_weight(double w) {

@@ -58,6 +58,9 @@ class Evaluation {
 
   // Flee: F gets -flee_weight * (arc lengths at the first flee_knots knots). 0 switches it off.
   void set_flee_weight(double flee_weight);
+  // Replaces what the flee weight multiplies (by default EarlyTurnTerm(flee_knots)); nullptr
+  // restores the default. Keeps the weight.
+  void set_flee_term(std::shared_ptr<const Term> term);
   double flee_weight() const { return -terms_[flee_term_].weight; }
 
   // Behaviour terms. The id stays valid until RemoveTerm.
@@ -80,6 +83,7 @@ class Evaluation {
   double penetration_weight_;
   std::vector<Weighted> terms_;  // removed terms keep their slot with a null term
   TermId flee_term_ = 0;
+  std::shared_ptr<const Term> default_flee_term_;
   std::uint64_t version_ = 0;
 };
 

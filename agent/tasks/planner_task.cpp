@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <span>
 
+#include "agent/planner/flee_term.hpp"
 #include "agent/state.hpp"
 
 namespace pe::agent {
@@ -12,6 +13,8 @@ namespace {
 
 // Seed offset so that the planner's stream differs from the other seeded parts.
 constexpr std::uint64_t kSeedSalt = 0x706c616e6e6572ULL;
+// The flee term is rebuilt (and the population re-scored) when the threat moves this far [m].
+constexpr double kThreatMovedM = 0.05;
 
 }  // namespace
 
@@ -52,6 +55,16 @@ void PlannerTask::Run(AgentState& state) {
     // DESIGN.md section 10: flee is a reward (negative weight) for turning at the first knots.
     planner_.evaluation().set_flee_weight(b.flee ? cfg_.flee_weight : 0.0);
     flee_ = b.flee;
+  }
+  // ... that hides from where the pursuer was seen (the term is rebuilt when that moves).
+  const std::optional<Vec2> threat = b.flee ? b.threat : std::nullopt;
+  if (threat.has_value() != threat_.has_value() ||
+      (threat && (*threat - *threat_).norm() > kThreatMovedM)) {
+    planner_.evaluation().set_flee_term(
+        threat ? std::make_shared<planner::SightBreakingTurnTerm>(
+                     planner_.settings().flee_knots, state.belief, *threat, cfg_.flee_horizon_m)
+               : nullptr);
+    threat_ = threat;
   }
   if (cfg_.budget == PlannerBudget::kTime) {
     const std::int64_t deadline_us =

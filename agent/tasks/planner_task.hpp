@@ -38,6 +38,7 @@ class PlannerTask : public Task {
   planner::Planner planner_;
   std::optional<Vec2> goal_;
   bool flee_ = false;
+  std::optional<Vec2> threat_;     // the flee term's pursuer position
   std::size_t occupied_seen_ = 0;  // cursor into state.occupied_log
   double infeasible_since_s_ = -1.0;
 };
