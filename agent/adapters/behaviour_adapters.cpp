@@ -94,6 +94,7 @@ behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& c) {
   s.seed = c.seed ^ kEvaderSalt;
   s.flee = b.flee;
   s.evade = b.evade;
+  s.pursuer_speed_mps = c.max_wheel_speed_mps;
   s.survive = b.evader_intent == EvaderIntent::kSurvive;
   return s;
 }

@@ -3,5 +3,5 @@
 # algorithms: no LCM, no OpenCV, time passed in, seeded RNGs.
 add_library(pe_behaviour STATIC visibility.cpp prediction.cpp modes.cpp pursuer.cpp evader.cpp
   settings_io.cpp frontier.cpp naive_pursuer.cpp
-  direct_evader.cpp)
+  direct_evader.cpp hiding.cpp)
 target_link_libraries(pe_behaviour PUBLIC pe_common)

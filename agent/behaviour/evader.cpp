@@ -72,6 +72,20 @@ BehaviourOutput EvaderBehaviour::Step(const BehaviourInput& in) {
   return finish();
 }
 
+WatchPoints EvaderBehaviour::Watch(const VisibilityField& field, double now_s) const {
+  const double since_s = last_seen_s_ < 0.0 ? 0.0 : now_s - last_seen_s_;
+  return ThreatWatchPoints(field, *last_seen_at_, settings_.pursuer_speed_mps * since_s,
+                           settings_.hiding);
+}
+
+double EvaderBehaviour::HidingScore(const VisibilityField& field, const Vec2& p,
+                                    double now_s) const {
+  const SeedSettings& ss = settings_.seeds;
+  if (!last_seen_at_) return field.Score(p, ss.rays, ss.max_range_m);
+  const WatchPoints w = Watch(field, now_s);
+  return SmartSeedingScore(field, p, w.points, w.weights, ss);
+}
+
 void EvaderBehaviour::UpdateHidingPoint(const BehaviourInput& in) {
   if (!rechoose_.Ready(in.now_s)) return;
   rechoose_.Fire(in.now_s);
@@ -82,13 +96,19 @@ void EvaderBehaviour::UpdateHidingPoint(const BehaviourInput& in) {
   const SeedCandidates& cands = candidates_.Update(field, here, ss);
   bool need = !hide_ || in.target_unreachable || !cands.Contains(*hide_);
   if (!need && map_changed) {
-    const double score = field.Score(*hide_, ss.rays, ss.max_range_m);
+    const double score = HidingScore(field, *hide_, in.now_s);
     need = std::abs(score - hide_score_) > settings_.score_change * std::max(hide_score_, 1e-9);
     hide_score_ = score;
   }
   if (!need) return;
-  const std::optional<VisibilityChoice> choice =
-      MinVisibility(fields_.Scoring(in.belief), cands, ss, rng_, here, settings_.evade_radius_m);
+  const VisibilityField& scoring = fields_.Scoring(in.belief);
+  std::optional<VisibilityChoice> choice;
+  if (last_seen_at_) {
+    choice = LeastVisibleFrom(scoring, cands, ss, Watch(scoring, in.now_s), here, *last_seen_at_,
+                              rng_, settings_.evade_radius_m);
+  } else {
+    choice = MinVisibility(scoring, cands, ss, rng_, here, settings_.evade_radius_m);
+  }
   if (!choice) return;  // nowhere to hide: keep heading for the goal
   hide_ = choice->point;
   hide_score_ = choice->score;

@@ -19,6 +19,7 @@
 #include <random>
 #include <string_view>
 
+#include "agent/behaviour/hiding.hpp"
 #include "agent/behaviour/modes.hpp"
 #include "agent/behaviour/visibility.hpp"
 
@@ -31,6 +32,11 @@ struct EvaderSettings {
   // [0, 100] evade seeds only within this of the evader [m]; 0: anywhere on the belief map
   // (the paper's choice).
   double evade_radius_m = 0.0;
+  // Evade hides from where the pursuer can be (agent/behaviour/hiding.hpp): round its last seen
+  // position, as far as it can have gone at this speed since [m/s], (0, 20] (the evader's own top
+  // speed: it does not know the pursuer's).
+  double pursuer_speed_mps = 30 * kMetresPerInch;
+  HidingSettings hiding;
   double resume_after_s = 5.0;  // (0, 120] out of sight this long: back to the goal
   double sight_lost_s = 0.25;   // [0, 5] out of sight this long: line of sight is broken
   double rechoose_hz = 2.0;     // (0, 20] at most this many hiding-point choices per second
@@ -67,6 +73,9 @@ class EvaderBehaviour {
 
  private:
   void UpdateHidingPoint(const BehaviourInput& in);
+  // The hiding score of p now (lower hides better).
+  double HidingScore(const VisibilityField& field, const Vec2& p, double now_s) const;
+  WatchPoints Watch(const VisibilityField& field, double now_s) const;
   BehaviourOutput Output() const;
 
   Vec2 goal_;

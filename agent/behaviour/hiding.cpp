@@ -1,0 +1,35 @@
+#include "agent/behaviour/hiding.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace pe::behaviour {
+
+WatchPoints ThreatWatchPoints(const VisibilityField& field, const Vec2& threat, double reach_m,
+                              const HidingSettings& hiding) {
+  SmartSeedingSettings ring;
+  ring.ring_points = hiding.ring_points;
+  ring.ring_radius_m = std::clamp(reach_m, hiding.min_reach_m, hiding.max_reach_m);
+  return MakeWatchPoints(field, threat, {}, ring);
+}
+
+std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
+                                                 const SeedCandidates& candidates,
+                                                 const SeedSettings& settings,
+                                                 const WatchPoints& watch, const Vec2& here,
+                                                 const Vec2& threat, std::mt19937_64& rng,
+                                                 double radius_m) {
+  if (candidates.empty()) return std::nullopt;
+  const std::vector<Vec2> seeds = radius_m > 0.0
+                                      ? candidates.InDisc(here, radius_m, settings.num_seeds, rng)
+                                      : candidates.Uniform(settings.num_seeds, rng);
+  std::optional<VisibilityChoice> best;
+  for (const Vec2& seed : seeds) {
+    if ((seed - threat).squaredNorm() < (seed - here).squaredNorm()) continue;  // towards it
+    const double score = SmartSeedingScore(field, seed, watch.points, watch.weights, settings);
+    if (!best || score < best->score) best = VisibilityChoice{seed, score};
+  }
+  return best;
+}
+
+}  // namespace pe::behaviour
