@@ -4,6 +4,12 @@
 #include <cmath>
 
 namespace pe::behaviour {
+namespace {
+
+// Seeds within this angle of the way to the pursuer are towards it: cos(30 deg).
+constexpr double kTowardsCos = 0.8660254037844386;
+
+}  // namespace
 
 WatchPoints ThreatWatchPoints(const VisibilityField& field, const Vec2& threat, double reach_m,
                               const HidingSettings& hiding) {
@@ -23,9 +29,17 @@ std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
   const std::vector<Vec2> seeds = radius_m > 0.0
                                       ? candidates.InDisc(here, radius_m, settings.num_seeds, rng)
                                       : candidates.Uniform(settings.num_seeds, rng);
+  const Vec2 to_threat = threat - here;
+  const double threat_m = to_threat.norm();
   std::optional<VisibilityChoice> best;
   for (const Vec2& seed : seeds) {
-    if ((seed - threat).squaredNorm() < (seed - here).squaredNorm()) continue;  // towards it
+    // Running at the pursuer to hide is no hiding: seeds in a cone towards it are left out.
+    const Vec2 to_seed = seed - here;
+    const double seed_m = to_seed.norm();
+    if (threat_m > 0.0 && seed_m > 0.0 &&
+        to_seed.dot(to_threat) > kTowardsCos * seed_m * threat_m) {
+      continue;
+    }
     const double score = SmartSeedingScore(field, seed, watch.points, watch.weights, settings);
     if (!best || score < best->score) best = VisibilityChoice{seed, score};
   }

@@ -3,8 +3,9 @@
 // pursuer can be, not from everywhere. The watch points are the pursuer's last seen position and a
 // ring round it as far as it can have gone since (its reach); a seed's score is the weight of the
 // watch points it has a line of sight to within the vision range, plus its plain visibility scaled
-// below 1 to break ties (SmartSeedingScore, minimised here). Seeds nearer the pursuer's last seen
-// position than the evader is are left out: hiding there means running at it.
+// below 1 to break ties (SmartSeedingScore, minimised here). Seeds within 30 degrees of the way
+// from the evader to the pursuer's last seen position are left out: hiding there means running
+// at it.
 
 #include <optional>
 #include <random>

@@ -76,7 +76,7 @@ TEST_F(EvaderTest, DoesNotFleeWhenTheGoalIsCloser) {
   EXPECT_FALSE(out.flee);
 }
 
-TEST_F(EvaderTest, EvadesToALessVisiblePointOnceLineOfSightIsBroken) {
+TEST_F(EvaderTest, EvadesToAPointHiddenFromThePursuerOnceLineOfSightIsBroken) {
   Step(0.0);
   Step(0.05, In(100, 50));
   EXPECT_EQ(Step(0.1).mode_name, "flee");  // one frame without sight: still fleeing
@@ -86,10 +86,12 @@ TEST_F(EvaderTest, EvadesToALessVisiblePointOnceLineOfSightIsBroken) {
   ASSERT_TRUE(out.goal.has_value());
   ASSERT_TRUE(evader_.hiding_point().has_value());
   EXPECT_EQ(*out.goal, *evader_.hiding_point());
+  // Hidden from where the pursuer was seen (behind the middle wall), not merely less visible
+  // overall, and not straight at the pursuer.
   const VisibilityField field(belief_);
-  const SeedSettings s;
-  EXPECT_LT(field.Score(*out.goal, s.rays, s.max_range_m),
-            field.Score(goal_, s.rays, s.max_range_m));
+  EXPECT_FALSE(field.LineOfSight(In(100, 50), *out.goal));
+  const Vec2 to_hide = (*out.goal - In(50, 50)).normalized();
+  EXPECT_LT(to_hide.dot(Vec2(1.0, 0.0)), std::cos(DegToRad(30.0)));  // not at the pursuer
 }
 
 TEST_F(EvaderTest, GoalResumesAfterTheSetTimeWithoutSightAndNotBefore) {

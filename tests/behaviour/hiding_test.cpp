@@ -29,7 +29,8 @@ TEST(Hiding, TheHidingPointIsOutOfSightOfWhereThePursuerCanBe) {
   EXPECT_GT(hide->point.y(), 155 * kIn);
   EXPECT_FALSE(field.LineOfSight(threat, hide->point));
   EXPECT_LT(hide->score, 1.0);  // sees none of the watch points
-  EXPECT_GE((hide->point - threat).norm(), (hide->point - here).norm());
+  const Vec2 to_hide = (hide->point - here).normalized();
+  EXPECT_LT(to_hide.dot((threat - here).normalized()), std::cos(DegToRad(30.0)));
 }
 
 }  // namespace
