@@ -133,6 +133,7 @@ AgentConfig FromView(const YamlView& root) {
     BehaviourConfig& r = c.behaviour;
     r.prediction = b.Bool("prediction", r.prediction);
     r.smart_seeding = b.Bool("smart_seeding", r.smart_seeding);
+    r.intercept = b.Bool("intercept", r.intercept);
     r.flee = b.Bool("flee", r.flee);
     r.evade = b.Bool("evade", r.evade);
     r.explore_seeds = b.Int("explore_seeds", 1, 4096, r.explore_seeds);
@@ -310,6 +311,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "behaviour" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "prediction" << YAML::Value << b.prediction;
   out << YAML::Key << "smart_seeding" << YAML::Value << b.smart_seeding;
+  out << YAML::Key << "intercept" << YAML::Value << b.intercept;
   out << YAML::Key << "flee" << YAML::Value << b.flee;
   out << YAML::Key << "evade" << YAML::Value << b.evade;
   out << YAML::Key << "explore_seeds" << YAML::Value << b.explore_seeds;

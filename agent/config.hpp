@@ -54,6 +54,8 @@
 //   behaviour:                       the paper's behaviour layers (agent/behaviour/)
 //     prediction: true               pursuer: Algorithm 4 (false: pursue the last sighting)
 //     smart_seeding: true            pursuer: seeds round the last sighting (false: explore)
+//     intercept: true                pursuer in sight: head for the intercept point on the
+//                                    predicted shape (false: the paper's d_prediction ahead)
 //     flee: true                     evader: flee mode (false: straight to evade when seen)
 //     evade: true                    evader: evade mode (false: back to the goal once unseen)
 //     explore_seeds: 256             Algorithm 3 seeds per choice (explore, evade), [1, 4096]
@@ -157,6 +159,7 @@ struct PlannerConfig {
 struct BehaviourConfig {
   bool prediction = true;
   bool smart_seeding = true;
+  bool intercept = true;
   bool flee = true;
   bool evade = true;
   int explore_seeds = 256;

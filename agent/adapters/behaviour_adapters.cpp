@@ -79,6 +79,8 @@ behaviour::PursuerSettings PursuerSettingsFor(const AgentConfig& c) {
   s.seed = c.seed ^ kPursuerSalt;
   s.use_prediction = b.prediction;
   s.smart_seeding = b.smart_seeding;
+  s.intercept = b.intercept;
+  s.own_speed_mps = c.max_wheel_speed_mps;
   return s;
 }
 

@@ -297,6 +297,18 @@ double PredictionDistance(double d_evader_m, double speed_mps, double min_time_s
   return std::max(0.5 * d_evader_m, speed_mps * min_time_s);
 }
 
+Vec2 InterceptPoint(const MotionModel& model, const Vec2& pursuer, double pursuer_speed_mps,
+                    double now_s, double horizon_s) {
+  constexpr double kStepS = 0.05;
+  const double since_s = std::max(0.0, now_s - model.t_last_s);
+  Vec2 e = model.PointAhead(model.speed_mps * since_s);
+  for (double t = 0.0; t <= horizon_s + 1e-9; t += kStepS) {
+    e = model.PointAhead(model.speed_mps * (since_s + t));
+    if ((e - pursuer).norm() <= pursuer_speed_mps * t) return e;
+  }
+  return e;
+}
+
 std::optional<Prediction> PredictMotion(const SightingTrack& track, const Vec2& observer,
                                         const PredictionSettings& settings) {
   if (track.empty()) return std::nullopt;

@@ -111,6 +111,13 @@ struct MotionModel {
 // settings. kUnknown for an empty track; one sighting is stationary.
 MotionModel ClassifyTrack(const SightingTrack& track, const PredictionSettings& settings);
 
+// Where to head to intercept (#14): the first point along the predicted shape that the pursuer,
+// driving straight at its own speed from `pursuer`, reaches no later than the evader does,
+// searched every 0.05 s up to horizon_s ahead (the point at the horizon when none). The evader is
+// taken to have kept to its shape since the last sighting (now_s - t_last_s).
+Vec2 InterceptPoint(const MotionModel& model, const Vec2& pursuer, double pursuer_speed_mps,
+                    double now_s, double horizon_s = 5.0);
+
 // d_prediction = max(d_evader / 2, d_prediction_min), d_prediction_min = speed x min_time_s.
 double PredictionDistance(double d_evader_m, double speed_mps, double min_time_s);
 

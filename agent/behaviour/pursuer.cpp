@@ -53,8 +53,12 @@ BehaviourOutput PursuerBehaviour::Step(const BehaviourInput& in) {
       goal_ = track_.last().position;
       return finish();
     }
-    const std::optional<Prediction> p =
-        PredictMotion(track_, in.pose.position(), settings_.prediction);
+    std::optional<Prediction> p = PredictMotion(track_, in.pose.position(), settings_.prediction);
+    if (p && settings_.intercept && p->pattern != MotionPattern::kStationary) {
+      p->point = InterceptPoint(ClassifyTrack(track_, settings_.prediction), in.pose.position(),
+                                settings_.own_speed_mps, in.now_s);
+      p->distance_m = (p->point - track_.last().position).norm();
+    }
     if (p) goal_ = PursueGoal(*p, in.belief);
     return finish(p);
   }

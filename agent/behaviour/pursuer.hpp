@@ -46,6 +46,10 @@ struct PursuerSettings {
   // seed without predicted points. smart_seeding off: explore (uniform seeds) once sight is lost.
   bool use_prediction = true;
   bool smart_seeding = true;
+  // In sight, head for the intercept point on the predicted shape (InterceptPoint) at this own
+  // speed [m/s] instead of the paper's d_prediction ahead; false: the paper's rule.
+  bool intercept = true;
+  double own_speed_mps = 30 * kMetresPerInch;
 };
 
 class PursuerBehaviour {

@@ -224,3 +224,27 @@ TEST(PredictionTest, TaubinFitRecoversAShortArc) {
 
 }  // namespace
 }  // namespace pe::behaviour
+
+namespace pe::behaviour {
+namespace {
+
+TEST(Intercept, HeadsForTheFirstPointThePursuerReachesNoLaterThanTheEvader) {
+  MotionModel line;
+  line.pattern = MotionPattern::kLine;
+  line.last = Vec2::Zero();
+  line.heading = Vec2::UnitX();
+  line.speed_mps = 1.0;
+  line.t_last_s = 10.0;
+  // The evader runs along +x at 1 m/s towards a pursuer standing at (5, 0) at 1 m/s: they meet
+  // half way.
+  const Vec2 meet = InterceptPoint(line, {5.0, 0.0}, 1.0, 10.0);
+  EXPECT_NEAR(meet.x(), 2.5, 0.05 + 1e-9);
+  EXPECT_NEAR(meet.y(), 0.0, 1e-12);
+  // Seen 1 s ago: the evader is taken to have gone on since.
+  EXPECT_NEAR(InterceptPoint(line, {5.0, 0.0}, 1.0, 11.0).x(), 3.0, 0.05 + 1e-9);
+  // A pursuer behind and no faster never catches up: the point at the horizon (5 s ahead).
+  EXPECT_NEAR(InterceptPoint(line, {-3.0, 0.0}, 1.0, 10.0, 5.0).x(), 5.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace pe::behaviour
