@@ -38,7 +38,7 @@ if(PE_SANITIZE)
 endif()
 
 find_package(PkgConfig REQUIRED)
-# Debian's LCM 1.3.1 ships lcm.pc and no CMake package (DESIGN.md section 8).
+# Debian's LCM 1.3.1 ships lcm.pc and no CMake package (docs/DESIGN.md section 8).
 pkg_check_modules(LCM REQUIRED IMPORTED_TARGET lcm)
 find_program(LCM_GEN lcm-gen REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

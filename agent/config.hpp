@@ -3,7 +3,7 @@
 // content), the evader's goal, task rates, seed, planner budget and watchdog timeouts.
 // The launcher fills an AgentConfig from the scenario and calls Save(); pe_agent calls Load().
 //
-// YAML layout (every field optional unless marked; defaults are DESIGN.md section 10's):
+// YAML layout (every field optional unless marked; defaults are docs/DESIGN.md section 10's):
 //   robot:
 //     id: "pursuer"                  required; the robot's id, channel suffix
 //     role: pursuer | evader         required
@@ -34,8 +34,8 @@
 //     time_budget_ms: 5              wall time per planner run (budget: time), [0, 1000]
 //     budget: cycles | time          cycles: deterministic (lockstep); time: real-time runs only
 //     flee_weight: 2.0               flee: F gets -flee_weight x (apex arc at the first knots)
-//                                    [m per m of arc], [0, 100] (DESIGN.md section 10), paid only
-//                                    as far as the path hides from the pursuer within
+//                                    [m per m of arc], [0, 100] (docs/DESIGN.md section 10), paid
+//                                    only as far as the path hides from the pursuer within
 //     flee_horizon_m: 3.048          ... this distance along it [m], (0, 50], and leaves away
 //                                    from it (agent/planner/flee_term.hpp)
 //     unreachable_after_s: 3         best path colliding this long: goal unreachable, (0, 600]

@@ -11,7 +11,7 @@
 
 namespace pe::sim {
 namespace {
-// LCM's default queue of 30 drops silently when full (DESIGN.md section 8).
+// LCM's default queue of 30 drops silently when full (docs/DESIGN.md section 8).
 constexpr int kQueueCapacity = 1000;
 }  // namespace
 

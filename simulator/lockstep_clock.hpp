@@ -1,7 +1,7 @@
 #pragma once
-// Lockstep (DESIGN.md section 4): for every tick, one frame per robot, then wait until every robot
-// has answered with a command for that tick and this episode's nonce; resend unanswered frames
-// after `resend_s` of wall time; abort naming the silent robot after `silence_timeout_s`
+// Lockstep (docs/DESIGN.md section 4): for every tick, one frame per robot, then wait until every
+// robot has answered with a command for that tick and this episode's nonce; resend unanswered
+// frames after `resend_s` of wall time; abort naming the silent robot after `silence_timeout_s`
 // (`startup_timeout_s` for tick 0, the start-up handshake). Waits block in the bus (no sleep).
 
 #include "simulator/link.hpp"

@@ -1,5 +1,5 @@
 #pragma once
-// Real time (DESIGN.md section 4): steps on the wall clock, `speed` simulated seconds per wall
+// Real time (docs/DESIGN.md section 4): steps on the wall clock, `speed` simulated seconds per wall
 // second, with the latest command of each robot. The motor watchdog is keyed to simulated time: a
 // robot whose last command arrived more than `watchdog_s` of simulated time ago (or never) stands
 // still.

@@ -27,7 +27,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 # LCM multicasts on 239.255.76.67; without a route to it (no default route) every process fails
-# to open its socket (DESIGN.md section 8).
+# to open its socket (docs/DESIGN.md section 8).
 if ! ip route get 239.255.76.67 >/dev/null 2>&1; then
   echo "setup: adding a multicast route on lo"
   $SUDO ip link set lo multicast on

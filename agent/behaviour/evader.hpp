@@ -10,7 +10,7 @@
 //   evade      -> flee        pursuer in sight again and closer than the goal
 //   evade      -> go_to_goal  pursuer out of sight for resume_after_s since the last sighting
 //   any        -> random_walk stuck; for random_walk_s, then back to the mode it left
-// Flee keeps the goal and sets the flee flag (the planner rewards an immediate turn, DESIGN.md
+// Flee keeps the goal and sets the flee flag (the planner rewards an immediate turn, docs/DESIGN.md
 // section 10). Evade's hiding point (MinVisibility) is re-chosen when unreachable or when new
 // obstacles changed its score by more than score_change, at most rechoose_hz; once reached the
 // evader stays there until the goal resumes.

@@ -1,5 +1,5 @@
 #pragma once
-// Evade's hiding point (paper V; DESIGN.md section 10): the seed least visible from where the
+// Evade's hiding point (paper V; docs/DESIGN.md section 10): the seed least visible from where the
 // pursuer can be, not from everywhere. The watch points are the pursuer's last seen position and a
 // ring round it as far as it can have gone since (its reach); a seed's score is the weight of the
 // watch points it has a line of sight to within the vision range, plus its plain visibility scaled

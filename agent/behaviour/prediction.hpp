@@ -74,7 +74,7 @@ CircleFit FitCircleTaubin(const std::vector<Vec2>& pts);
 // Settings of classification and extrapolation.
 struct PredictionSettings {
   double window_s = 2.0;  // (0, 30] delta t: the track window (now - delta t .. now)
-  // (0, 10] d_prediction_min = perceived speed x this time (DESIGN.md section 10: 1 s).
+  // (0, 10] d_prediction_min = perceived speed x this time (docs/DESIGN.md section 10: 1 s).
   double min_time_s = 1.0;
   // (0, 1] residual floor per point [m]: below it, fits count as equally good (no noise).
   double noise_floor_m = 0.005;

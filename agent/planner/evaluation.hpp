@@ -32,7 +32,8 @@ class Term {
 
 // Sum of the apex arc lengths at the first `knots` knots (knot 0 = the turn from the robot's
 // heading). With a NEGATIVE weight it rewards an immediate sharp turn: the evader's flee mode
-// (DESIGN.md section 10 reads the paper's "favor paths that allow the evader to turn" this way).
+// (docs/DESIGN.md section 10 reads the paper's "favor paths that allow the evader to turn" this
+// way).
 class EarlyTurnTerm : public Term {
  public:
   explicit EarlyTurnTerm(int knots) : knots_(knots) {}

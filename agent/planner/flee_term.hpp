@@ -1,5 +1,5 @@
 #pragma once
-// The evader's flee reward (DESIGN.md section 10, docs/DESIGN.md): the paper's "paths that
+// The evader's flee reward (docs/DESIGN.md section 10): the paper's "paths that
 // provide for immediate turns with the purpose being to break line of sight from the pursuer".
 // The value is the apex arc at the first `knots` knots (as EarlyTurnTerm), paid only
 //  - as far as the path puts a known obstacle between the evader and the pursuer's last seen

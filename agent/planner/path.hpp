@@ -46,7 +46,7 @@ struct Path {
   int interior() const { return size - 2; }
 };
 
-// (collides?, F): every feasible path ranks above every colliding one (DESIGN.md section 10).
+// (collides?, F): every feasible path ranks above every colliding one (docs/DESIGN.md section 10).
 inline bool Better(const Path& a, const Path& b) {
   if (a.collides != b.collides) return !a.collides;
   return a.cost < b.cost;

@@ -3,9 +3,9 @@
 // a pure function that overrides a desired wheel command near obstacles:
 //  - centre: d_ctr < R_ctr (and d_ctr > 0) stops forward motion (reversing stays allowed);
 //  - sides: turnRight = (R_right / d_right) * 2 deg, turnLeft = (R_left / d_left) * 2 deg, each
-//    only when d < R (DESIGN.md section 10). If turnRight > turnLeft the robot turns left (away
-//    from the right obstacle: the paper's "increase right motor speed") by turnRight degrees this
-//    tick, else right by turnLeft; this turn replaces the desired one.
+//    only when d < R (docs/DESIGN.md section 10). If turnRight > turnLeft the robot turns left
+//    (away from the right obstacle: the paper's "increase right motor speed") by turnRight degrees
+//    this tick, else right by turnLeft; this turn replaces the desired one.
 //  - Our addition: centre blocked with both sides clear would leave the paper's robot standing
 //    forever, so it turns towards the freer side (larger d/R; a tie keeps the desired turn's
 //    direction, else left) by (R_ctr / d_ctr) * 2 degrees.

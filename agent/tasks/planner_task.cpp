@@ -52,7 +52,7 @@ void PlannerTask::Run(AgentState& state) {
     infeasible_since_s_ = -1.0;
   }
   if (b.flee != flee_) {
-    // DESIGN.md section 10: flee is a reward (negative weight) for turning at the first knots.
+    // docs/DESIGN.md section 10: flee is a reward (negative weight) for turning at the first knots.
     planner_.evaluation().set_flee_weight(b.flee ? cfg_.flee_weight : 0.0);
     flee_ = b.flee;
   }

@@ -1,4 +1,4 @@
-// The firmware must not know it is simulated, and LCM stays at its edge (DESIGN.md section 2).
+// The firmware must not know it is simulated, and LCM stays at its edge (docs/DESIGN.md section 2).
 
 #include <gtest/gtest.h>
 

@@ -12,7 +12,7 @@
 
 namespace pe::agent::fake {
 
-// Defaults of DESIGN.md section 10 on a 600 x 600 in world; the evader gets a goal top left.
+// Defaults of docs/DESIGN.md section 10 on a 600 x 600 in world; the evader gets a goal top left.
 AgentConfig TestConfig(Role role, const std::string& id);
 
 struct TestWorld {

@@ -1,7 +1,7 @@
 #pragma once
 // One episode's messages, decoded, from an lcm-logger file (offline) or from live LCM traffic.
-// Messages of another episode (another nonce) are counted and dropped; per DESIGN.md section 8,
-// time goes by the utime inside each message, never by the logger's wall-clock stamps.
+// Messages of another episode (another nonce) are counted and dropped; per docs/DESIGN.md section
+// 8, time goes by the utime inside each message, never by the logger's wall-clock stamps.
 
 #include <pe/agent_telemetry_t.hpp>
 #include <pe/belief_map_t.hpp>
