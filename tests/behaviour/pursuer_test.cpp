@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "agent/behaviour/pursuer.hpp"
+#include "tests/behaviour/test_rooms.hpp"
 
 namespace pe::behaviour {
 namespace {
@@ -10,18 +11,7 @@ namespace {
 constexpr double kIn = kMetresPerInch;
 constexpr double kTick = 0.05;  // 20 Hz
 
-OccupancyGrid Room(int w, int h, Cell fill) {
-  OccupancyGrid g(w, h, kIn, Vec2::Zero(), fill);
-  for (int x = 0; x < w; ++x) {
-    g.Set(x, 0, Cell::kOccupied);
-    g.Set(x, h - 1, Cell::kOccupied);
-  }
-  for (int y = 0; y < h; ++y) {
-    g.Set(0, y, Cell::kOccupied);
-    g.Set(w - 1, y, Cell::kOccupied);
-  }
-  return g;
-}
+OccupancyGrid Room(int w, int h, Cell fill) { return test_rooms::WalledRoom(w, h, fill); }
 
 Vec2 In(double x, double y) { return {x * kIn, y * kIn}; }
 

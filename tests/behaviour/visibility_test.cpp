@@ -8,6 +8,7 @@
 
 #include "agent/behaviour/modes.hpp"
 #include "agent/behaviour/visibility.hpp"
+#include "tests/behaviour/test_rooms.hpp"
 
 namespace pe::behaviour {
 namespace {
@@ -16,16 +17,7 @@ constexpr double kIn = kMetresPerInch;
 
 // A grid at 1 inch per cell, all `fill`, with a one-cell occupied border.
 OccupancyGrid Box(int w, int h, Cell fill = Cell::kFree) {
-  OccupancyGrid g(w, h, kIn, Vec2::Zero(), fill);
-  for (int x = 0; x < w; ++x) {
-    g.Set(x, 0, Cell::kOccupied);
-    g.Set(x, h - 1, Cell::kOccupied);
-  }
-  for (int y = 0; y < h; ++y) {
-    g.Set(0, y, Cell::kOccupied);
-    g.Set(w - 1, y, Cell::kOccupied);
-  }
-  return g;
+  return test_rooms::WalledRoom(w, h, fill);
 }
 
 void FillRect(OccupancyGrid& g, int x0, int y0, int x1, int y1, Cell c) {
