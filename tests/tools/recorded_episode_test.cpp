@@ -271,7 +271,29 @@ TEST_F(RecordedEpisode, LiveViewerWroteThePngOfTheEpisodesEnd) {
   const logs::EpisodeLog log = logs::ReadEpisodeLog(rec_->log_path, false);
   const auto logged = logs::LoadLoggedScenario(*log.provenance());
   const view::Renderer renderer(logged->map, &logged->scenario, view::RenderOptions{});
-  ExpectRobotsAtLoggedPoses(img, log, renderer, log.FinalEpisode()->utime);
+  // The live viewer listens over UDP and may miss the last TRUTH messages on a loaded machine
+  // (seen: the pursuer drawn one tick back, failing under a parallel build): each robot must
+  // stand at one of its logged poses of the episode's last quarter second.
+  const std::vector<pe::world_state_t>& truth = log.truth();
+  ASSERT_FALSE(truth.empty());
+  const std::size_t last_ticks = std::min<std::size_t>(truth.size(), 5);
+  for (std::size_t i = 0; i < truth.back().robots.size(); ++i) {
+    const pe::robot_state_t& robot = truth.back().robots[i];
+    const cv::Vec3b colour = Bgr(robot.role == "pursuer" ? view::kPursuerBgr : view::kEvaderBgr);
+    bool found = false;
+    for (std::size_t k = truth.size() - last_ticks; k < truth.size() && !found; ++k) {
+      const pe::robot_state_t& at = truth[k].robots[i];
+      const cv::Point2d p = renderer.WorldToPixel(Vec2(at.x, at.y));
+      const cv::Point c(static_cast<int>(std::floor(p.x)), static_cast<int>(std::floor(p.y)));
+      found = true;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx)
+          found = found && img.at<cv::Vec3b>(c + cv::Point(dx, dy)) == colour;
+      }
+    }
+    EXPECT_TRUE(found) << robot.robot_id << " is at none of its last " << last_ticks
+                       << " logged poses in the live viewer's picture";
+  }
 }
 
 TEST_F(RecordedEpisode, VideoHoldsOneFramePerStepOfTheEpisode) {
