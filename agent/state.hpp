@@ -27,9 +27,9 @@ struct Sighting {
 struct BehaviourDecision {
   std::string mode = "idle";
   std::optional<Vec2> goal;
-  bool flee = false;         // the planner should reward an immediate turn
+  bool flee = false;           // the planner should reward an immediate turn
   std::optional<Vec2> threat;  // flee: where the pursuer was last seen (the turn must hide from it)
-  bool random_walk = false;  // reactive wandering overrides the path
+  bool random_walk = false;    // reactive wandering overrides the path
   // A deliberate stop (an evader waiting at its hiding point): not a stall (common/stall_meter).
   bool hold = false;
   // Scripted policies drive the wheels directly (open loop); Algorithm 2 still applies when

@@ -4,13 +4,13 @@
 #include <deque>
 #include <functional>
 #include <limits>
-#include <utility>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
 #include <queue>
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "common/map_io.hpp"
