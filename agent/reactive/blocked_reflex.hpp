@@ -6,7 +6,6 @@
 // then tries other motions in turn, the opposite one first, each until the robot moves or a short
 // time is up, and hands back as soon as one moved it clear.
 
-#include "agent/diff_drive.hpp"
 #include "agent/hal/motor_command.hpp"
 #include "common/geometry.hpp"
 
@@ -14,8 +13,6 @@ namespace pe::agent {
 
 class BlockedReflex {
  public:
-  explicit BlockedReflex(const DriveGeometry& geometry) : geometry_(geometry) {}
-
   // Once per tick with this tick's pose and the command the robot wants to send; returns the
   // command to send (the wanted one, or the reflex's while it acts).
   WheelSpeeds Step(double now_s, const Pose2& pose, const WheelSpeeds& wanted);
@@ -25,7 +22,6 @@ class BlockedReflex {
   static constexpr int kPrimitives = 5;
   WheelSpeeds Primitive(int k) const;
 
-  DriveGeometry geometry_;
   bool have_last_ = false;
   Pose2 last_pose_;
   WheelSpeeds last_sent_;

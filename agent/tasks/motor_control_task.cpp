@@ -28,7 +28,6 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
       max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
       walk_(geometry_, config.seed ^ kSeedSalt),
-      reflex_(geometry_),
       blocked_reflex_(config.control.blocked_reflex) {}
 
 void MotorControlTask::Run(AgentState& state) {

@@ -5,11 +5,10 @@
 namespace pe::agent {
 namespace {
 
-const DriveGeometry kGeom{12 * kMetresPerInch, 30 * kMetresPerInch};
 constexpr double kTickS = 0.05;
 
 TEST(BlockedReflex, ARobotHeldInPlaceTriesTheOppositeMotionThenHandsBack) {
-  BlockedReflex reflex(kGeom);
+  BlockedReflex reflex;
   const WheelSpeeds spin_left{-0.5, 0.5};
   const Pose2 held{2.0, 2.0, 0.3};
   WheelSpeeds out;
@@ -30,13 +29,13 @@ TEST(BlockedReflex, ARobotHeldInPlaceTriesTheOppositeMotionThenHandsBack) {
 }
 
 TEST(BlockedReflex, AMovingOrStoppedRobotIsLeftAlone) {
-  BlockedReflex reflex(kGeom);
+  BlockedReflex reflex;
   const WheelSpeeds ahead{0.8, 0.8};
   for (int k = 0; k < 40; ++k) {
     const Pose2 pose{1.0 + 0.03 * k, 1.0, 0.0};
     EXPECT_EQ(reflex.Step(k * kTickS, pose, ahead), ahead);
   }
-  BlockedReflex parked(kGeom);
+  BlockedReflex parked;
   for (int k = 0; k < 40; ++k) EXPECT_EQ(parked.Step(k * kTickS, {1, 1, 0}, {}), WheelSpeeds{});
   EXPECT_FALSE(parked.active());
 }
