@@ -79,6 +79,7 @@ double Evaluation::Cost(const Path& path) const {
 Evaluator::Evaluator(const TriangleShape& robot, const FootprintChecker& checker,
                      const ClearanceMap& map)
     : apex_m_(robot.apex_distance_m()),
+      start_(robot, checker, map),
       checker_(&checker),
       map_(&map),
       segments_(std::size_t{1} << kCacheBits),
@@ -165,12 +166,16 @@ void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation&
     path.knot_arc_m[i] = knot_arc;
     arc += knot_arc;
     length += (b - a).norm();
-    if (!TurnFree(a, h_prev, h)) {
+    // Knot 0 is where the robot stands: a conservative failure there is settled exactly.
+    const bool at_robot = i == 0;
+    if (!TurnFree(a, h_prev, h) && !(at_robot && start_.TurnFree(a, h_prev, h))) {
       ++collisions;
       turn_deficit += TurnDeficit(a);
       if (path.first_blocked_turn < 0) path.first_blocked_turn = i;
     }
-    if (const FootprintChecker::Hits hits = SegmentCollisions(a, b); hits.runs > 0) {
+    FootprintChecker::Hits hits = SegmentCollisions(a, b);
+    if (at_robot) hits = start_.SegmentHits(a, b, h, hits);
+    if (hits.runs > 0) {
       collisions += hits.runs;
       blocked_cells += hits.cells;
       if (path.first_blocked_segment < 0) path.first_blocked_segment = i;

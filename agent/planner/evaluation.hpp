@@ -18,6 +18,7 @@
 #include "agent/planner/clearance_map.hpp"
 #include "agent/planner/footprint.hpp"
 #include "agent/planner/path.hpp"
+#include "agent/planner/start_footprint.hpp"
 
 namespace pe::planner {
 
@@ -129,6 +130,7 @@ class Evaluator {
   double TurnDeficit(const Vec2& p) const;
 
   double apex_m_;
+  StartFootprint start_;  // knot 0's checks, where the conservative ones fail
   const FootprintChecker* checker_;
   const ClearanceMap* map_;
   std::vector<SegmentEntry> segments_;

@@ -87,6 +87,22 @@ double FootprintChecker::FreeRun(const Vec2& a, const Vec2& dir, double max_m) c
   return run;
 }
 
+FootprintChecker::Run FootprintChecker::InitialRun(const Vec2& a, const Vec2& b) const {
+  Run run;
+  bool ended = false;
+  Traverse(*map_, a, b, [&](int ix, int iy, double t_enter_m) {
+    if (!map_->BandBlocked(ix, iy)) {
+      run.end_m = t_enter_m;
+      ended = true;
+      return true;
+    }
+    ++run.cells;
+    return false;
+  });
+  if (!ended) run.end_m = (b - a).norm();
+  return run;
+}
+
 bool FootprintChecker::TurnFree(const Vec2& p, double h_in_rad, double h_out_rad) const {
   const double c = map_->ClearanceLowerBound(p);
   if (c >= radii_.outer_m) return true;

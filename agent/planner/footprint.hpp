@@ -61,6 +61,13 @@ class FootprintChecker {
   double FreeRun(const Vec2& a, const Vec2& dir, double max_m) const;
   // True when the robot at p can turn from heading h_in to h_out (shorter way round).
   bool TurnFree(const Vec2& p, double h_in_rad, double h_out_rad) const;
+  // The run of band-blocked cells that a->b starts in: where along the segment it ends [m] and
+  // how many cells it covers. {0, 0} when a's own cell is not band-blocked.
+  struct Run {
+    double end_m = 0.0;
+    int cells = 0;
+  };
+  Run InitialRun(const Vec2& a, const Vec2& b) const;
 
  private:
   FootprintRadii radii_;

@@ -191,8 +191,11 @@ TEST(Evaluation, CachedChecksEqualFreshOnesWhileTheMapGrows) {
       Path turn = b.Make({a, e});
       Evaluation eval(10.0, 1.0, 1.0, 2);
       b.evaluator.Evaluate(turn, h_in, eval);
+      // Knot 0 is where the robot stands: the exact check settles a conservative failure there.
+      const double h = SegmentHeading(turn, 0, h_in);
+      const StartFootprint start(b.shape, b.checker, b.map);
       ASSERT_EQ(turn.first_blocked_turn == 0,
-                !b.checker.TurnFree(a, h_in, SegmentHeading(turn, 0, h_in)))
+                !b.checker.TurnFree(a, h_in, h) && !start.TurnFree(a, h_in, h))
           << "round " << round;
     }
   }
