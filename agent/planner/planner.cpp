@@ -58,6 +58,8 @@ Planner::Planner(const PlannerSettings& settings, const TriangleShape& robot, st
       evaluator_(robot, checker_, clearance_),
       evaluation_(settings.collision_weight, settings.arc_weight, settings.penetration_weight,
                   settings.flee_knots),
+      start_footprint_(robot, checker_, clearance_),
+      route_(checker_, start_footprint_, clearance_, 0.5 * robot.base_m),
       ctx_{&settings_, &checker_, &clearance_, Vec2::Zero(), Vec2::Zero(), &rng_, &evaluator_} {
   credit_.fill(0.5);
 }
@@ -370,15 +372,49 @@ void Planner::Cycle() {
   ConsiderBest(slot);
 }
 
+void Planner::MaybeSeedRoute() {
+  if (settings_.route_interval_cycles <= 0) return;
+  if (!Best().collides) {
+    no_route_ = false;
+    return;
+  }
+  const bool new_goal = !route_tried_ || route_goal_ != goal_;
+  if (!new_goal &&
+      stats_.cycles - route_cycle_ < static_cast<std::uint64_t>(settings_.route_interval_cycles)) {
+    return;
+  }
+  route_tried_ = true;
+  route_goal_ = goal_;
+  route_cycle_ = stats_.cycles;
+  ++stats_.route_searches;
+  // Near the robot the bare footprint decides (it stands there already): a circumradius and the
+  // margin around it.
+  const double free_radius = robot_.circumradius_m() + settings_.clearance_margin_m;
+  const std::optional<std::vector<Vec2>> knots =
+      route_.Find(start_, goal_, settings_.max_knots, free_radius);
+  no_route_ = !knots.has_value();
+  if (!knots || knots->size() < 2) return;
+  Path route;
+  for (const Vec2& k : *knots) route.knots[route.size++] = k;
+  evaluator_.Evaluate(route, start_.theta, evaluation_);
+  const int slot = Worst();
+  if (!Better(route, population_[slot])) return;
+  Store(slot, route, PathSignature(route));
+  ++stats_.routes_seeded;
+  ConsiderBest(slot);
+}
+
 void Planner::RunCycles(const OccupancyGrid& belief, int cycles) {
   if (!has_start_ || !has_goal_) return;
   Prepare(belief);
+  MaybeSeedRoute();
   for (int i = 0; i < cycles; ++i) Cycle();
 }
 
 void Planner::RunUntil(const OccupancyGrid& belief, const std::function<bool()>& out_of_time) {
   if (!has_start_ || !has_goal_) return;
   Prepare(belief);
+  MaybeSeedRoute();
   while (!out_of_time()) {
     for (int i = 0; i < 8; ++i) Cycle();
   }

@@ -25,6 +25,7 @@
 #include "agent/planner/clearance_map.hpp"
 #include "agent/planner/evaluation.hpp"
 #include "agent/planner/footprint.hpp"
+#include "agent/planner/grid_route.hpp"
 #include "agent/planner/operators.hpp"
 #include "agent/planner/path.hpp"
 #include "agent/planner/settings.hpp"
@@ -44,6 +45,8 @@ struct PlannerStats {
   double last_switch_heading_change_rad = 0.0;  // first-segment heading change at the last switch
   std::uint64_t progressive_repairs = 0;        // repairs that pushed a remembered knot further
   std::uint64_t progressive_improvements = 0;   // of those, children better than their parent
+  std::uint64_t route_searches = 0;             // grid routes looked for (no feasible path held)
+  std::uint64_t routes_seeded = 0;              // of those, routes that joined the population
   std::array<std::uint64_t, kOpCount> op_uses{};
   std::array<std::uint64_t, kOpCount> op_improvements{};  // child better than its parent
   std::array<double, kOpCount> op_probability{};
@@ -80,7 +83,8 @@ class Planner {
 
   // Runs planning cycles against `belief` (the same grid, or one of the same geometry, every
   // call). Needs SetStart and SetGoal first; the first call builds the clearance map and the
-  // initial random population (never seeded from a grid search).
+  // initial random population. While no path held is feasible, a grid route joins it now and then
+  // (PlannerSettings::route_interval_cycles).
   void RunCycles(const OccupancyGrid& belief, int cycles);
   // Runs cycles until out_of_time() says stop (checked every 8 cycles).
   void RunUntil(const OccupancyGrid& belief, const std::function<bool()>& out_of_time);
@@ -89,6 +93,9 @@ class Planner {
   bool HasPath() const { return !population_.empty(); }
   const Path& Best() const { return population_[best_]; }
   bool BestFeasible() const { return HasPath() && !Best().collides; }
+  // True when the last grid route search, for the current goal, found no cell route at all: the
+  // goal is walled off on the belief map (and the best path collides).
+  bool NoRoute() const { return no_route_; }
   double BestCost() const { return Best().cost; }
   PlannerStats stats() const;
 
@@ -108,6 +115,7 @@ class Planner {
   int Worst() const;
   void ConsiderBest(int candidate);
   void Reevaluate();
+  void MaybeSeedRoute();
   // Where the child goes (an index), or -1 to drop it.
   int ReplacementFor(const Path& child, const Signature& sig);
   void Store(int slot, const Path& path, const Signature& sig);
@@ -119,6 +127,8 @@ class Planner {
   FootprintChecker checker_;
   Evaluator evaluator_;
   Evaluation evaluation_;
+  StartFootprint start_footprint_;
+  GridRoute route_;
   OperatorContext ctx_;
 
   Pose2 start_;
@@ -129,6 +139,10 @@ class Planner {
   bool dirty_ = true;
   std::uint64_t seen_map_version_ = 0;
   std::uint64_t seen_eval_version_ = 0;
+  bool route_tried_ = false;  // for route_goal_
+  Vec2 route_goal_ = Vec2::Zero();
+  std::uint64_t route_cycle_ = 0;  // stats_.cycles at the last search
+  bool no_route_ = false;
 
   std::vector<Path> population_;
   std::vector<Signature> signatures_;  // one per path, for niching

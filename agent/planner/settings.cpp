@@ -26,6 +26,7 @@ constexpr IntField kIntFields[] = {
     {"max_knots", &PlannerSettings::max_knots, 3, 32},
     {"initial_knots_max", &PlannerSettings::initial_knots_max, 0, 8},
     {"flee_knots", &PlannerSettings::flee_knots, 1, 8},
+    {"route_interval_cycles", &PlannerSettings::route_interval_cycles, 0, 1000000},
 };
 
 const DoubleField kDoubleFields[] = {

@@ -94,8 +94,10 @@ void PlannerTask::Run(AgentState& state) {
   } else {
     infeasible_since_s_ = -1.0;
   }
+  // A goal walled off on the belief map (no cell route) is unreachable at once.
   state.target_unreachable =
-      infeasible_since_s_ >= 0.0 && state.now_s - infeasible_since_s_ >= cfg_.unreachable_after_s;
+      (best.collides && planner_.NoRoute()) ||
+      (infeasible_since_s_ >= 0.0 && state.now_s - infeasible_since_s_ >= cfg_.unreachable_after_s);
   state.target_reached = (state.pose.position() - *b.goal).norm() <= arrive_radius_m_;
 }
 
