@@ -10,6 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/videoio.hpp>
 #include <regex>
+#include <set>
+#include <sstream>
 #include <thread>
 
 #include "common/rle.hpp"
@@ -112,6 +114,49 @@ TEST_F(RecordedEpisode, SummaryEqualsTheLiveRunLine) {
     for (const auto& [mode, s] : j["mode_time_s"][id].items()) total += s.get<double>();
     EXPECT_NEAR(total, j["sim_time_s"].get<double>(), 0.5) << id << ": " << j["mode_time_s"][id];
   }
+}
+
+// pe_log telemetry: the agent's modes over time, each row beside the robot's logged pose.
+TEST_F(RecordedEpisode, TelemetryTableListsModesBesideTheTruth) {
+  const RunResult r =
+      pe::test::Run({BinPath("pe_log"), "telemetry", rec_->recorded_path, "--robot", "P1"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string header, line;
+  ASSERT_TRUE(std::getline(in, header));
+  EXPECT_EQ(header.rfind("t_s,x_m,y_m,theta_rad,mode,goal_x_m,goal_y_m,path_feasible", 0), 0u);
+  const logs::EpisodeLog log = logs::ReadEpisodeLog(rec_->recorded_path, false);
+  int rows = 0;
+  double last_t = -1.0;
+  std::set<std::string> modes;
+  while (std::getline(in, line)) {
+    std::vector<std::string> f;
+    std::stringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) f.push_back(c);
+    ASSERT_GE(f.size(), 5u) << line;
+    const double t = std::stod(f[0]);
+    EXPECT_GT(t, last_t) << line;
+    last_t = t;
+    modes.insert(f[4]);
+    const pe::world_state_t* w =
+        logs::LastAtOrBefore(log.truth(), static_cast<std::int64_t>(std::llround(t * 1e6)));
+    ++rows;
+    if (w == nullptr) {  // before the first TRUTH: the pose is left empty
+      EXPECT_TRUE(f[1].empty()) << line;
+      continue;
+    }
+    for (const pe::robot_state_t& robot : w->robots) {
+      if (robot.robot_id == "P1") {
+        EXPECT_NEAR(std::stod(f[1]), robot.x, 1e-4) << line;
+      }
+    }
+  }
+  EXPECT_GT(rows, 10);
+  EXPECT_TRUE(modes.count("explore")) << "the pursuer explores first";
+  const RunResult bad =
+      pe::test::Run({BinPath("pe_log"), "telemetry", rec_->recorded_path, "--robot", "X9"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("X9"), std::string::npos) << bad.err;
 }
 
 TEST_F(RecordedEpisode, CheckMatchesALosslessRecordingTickForTick) {

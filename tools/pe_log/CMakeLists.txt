@@ -1,7 +1,8 @@
 # pe_logtools: reading pe_run logs (lcm-logger files) and live traffic into one episode's
 # messages, the logged scenario, the summary and the determinism check; pe_log is the command.
 # pe_view links the library too.
-add_library(pe_logtools STATIC episode_log.cpp logged_scenario.cpp summary.cpp check.cpp)
+add_library(pe_logtools STATIC episode_log.cpp logged_scenario.cpp summary.cpp check.cpp
+  telemetry_table.cpp)
 target_include_directories(pe_logtools PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pe_logtools PUBLIC pe_lcmtypes pe_common pe_mapio pe_simcore
   nlohmann_json::nlohmann_json)

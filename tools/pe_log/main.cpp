@@ -21,6 +21,7 @@
 #include "tools/pe_log/check.hpp"
 #include "tools/pe_log/logged_scenario.hpp"
 #include "tools/pe_log/summary.hpp"
+#include "tools/pe_log/telemetry_table.hpp"
 
 namespace {
 
@@ -122,6 +123,11 @@ int main(int argc, char** argv) {
   CLI::App* check = app.add_subcommand("check", "re-simulate and compare the ground truth");
   check->add_option("file", check_path, "lcm-logger log file")->required();
   check->add_option("--map", map_override, "map YAML to use instead of the logged map path");
+  std::string telemetry_path, telemetry_robot;
+  CLI::App* telemetry =
+      app.add_subcommand("telemetry", "print one robot's telemetry beside its ground truth (CSV)");
+  telemetry->add_option("file", telemetry_path, "lcm-logger log file")->required();
+  telemetry->add_option("--robot", telemetry_robot, "robot id, e.g. P1")->required();
   std::string record_path, record_url;
   CLI::App* record = app.add_subcommand("record", "record every channel (until SIGINT/SIGTERM)");
   record->add_option("file", record_path, "log file to write")->required();
@@ -135,6 +141,11 @@ int main(int argc, char** argv) {
   try {
     if (*summary) return Summary(summary_path);
     if (*record) return Record(record_path, record_url);
+    if (*telemetry) {
+      pe::logs::WriteTelemetryTable(pe::logs::ReadEpisodeLog(telemetry_path, false),
+                                    telemetry_robot, std::cout);
+      return 0;
+    }
     return Check(check_path, map_override);
   } catch (const pe::InputError& e) {
     std::cerr << "pe_log: " << e.what() << "\n";
