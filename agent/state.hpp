@@ -57,6 +57,7 @@ struct PlannedPath {
   // Where an infeasible path first collides: 0 = at the robot (it cannot turn where it stands, or
   // its first straight is blocked), k = the k-th knot's turn or segment; -1 when feasible.
   int first_blocked_knot = -1;
+  bool reverse_first = false;  // drive to knots[1] backwards (no room to turn onto it)
   double cost = 0.0;
   std::int64_t cycles = 0;  // planning cycles run so far
 };

@@ -158,29 +158,43 @@ void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation&
   double turn_deficit = 0.0;
   path.first_blocked_segment = -1;
   path.first_blocked_turn = -1;
+  path.reverse_first = false;
   for (int i = 0; i + 1 < path.size; ++i) {
     const Vec2& a = path.knots[i];
     const Vec2& b = path.knots[i + 1];
     const double h = SegmentHeading(path, i, h_prev);
-    const double knot_arc = apex_m_ * std::abs(WrapAngle(h - h_prev));
+    // Knot 0 is where the robot stands: a conservative failure there is settled exactly.
+    const bool at_robot = i == 0;
+    const auto turn_free = [&](double to) {
+      return TurnFree(a, h_prev, to) || (at_robot && start_.TurnFree(a, h_prev, to));
+    };
+    bool turn_ok = turn_free(h);
+    // The body's heading along the segment: the segment's own, or (the first segment, when the
+    // robot cannot turn onto it) the opposite one, driving back.
+    double body = h;
+    if (at_robot && !turn_ok && max_reverse_m_ > 0.0 && (b - a).norm() <= max_reverse_m_ &&
+        turn_free(WrapAngle(h + kPi))) {
+      body = WrapAngle(h + kPi);
+      turn_ok = true;
+      path.reverse_first = true;
+    }
+    const double knot_arc = apex_m_ * std::abs(WrapAngle(body - h_prev));
     path.knot_arc_m[i] = knot_arc;
     arc += knot_arc;
     length += (b - a).norm();
-    // Knot 0 is where the robot stands: a conservative failure there is settled exactly.
-    const bool at_robot = i == 0;
-    if (!TurnFree(a, h_prev, h) && !(at_robot && start_.TurnFree(a, h_prev, h))) {
+    if (!turn_ok) {
       ++collisions;
       turn_deficit += TurnDeficit(a);
       if (path.first_blocked_turn < 0) path.first_blocked_turn = i;
     }
     FootprintChecker::Hits hits = SegmentCollisions(a, b);
-    if (at_robot) hits = start_.SegmentHits(a, b, h, hits);
+    if (at_robot) hits = start_.SegmentHits(a, b, body, hits);
     if (hits.runs > 0) {
       collisions += hits.runs;
       blocked_cells += hits.cells;
       if (path.first_blocked_segment < 0) path.first_blocked_segment = i;
     }
-    h_prev = h;
+    h_prev = body;
   }
   // Arriving at the goal: the triangle stands there facing along the last segment.
   path.knot_arc_m[path.size - 1] = 0.0;

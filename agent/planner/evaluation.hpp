@@ -98,6 +98,9 @@ class Evaluator {
 
   // start_heading_rad: the robot's heading, the incoming heading of knot 0.
   void Evaluate(Path& path, double start_heading_rad, const Evaluation& evaluation);
+  // A first segment up to this long may be driven backwards when the robot cannot turn onto it
+  // where it stands (0: never).
+  void set_max_reverse_m(double m) { max_reverse_m_ = m; }
 
   struct Counters {
     std::uint64_t segment_checks = 0;  // done, not served from the cache
@@ -130,6 +133,7 @@ class Evaluator {
   double TurnDeficit(const Vec2& p) const;
 
   double apex_m_;
+  double max_reverse_m_ = 0.0;
   StartFootprint start_;  // knot 0's checks, where the conservative ones fail
   const FootprintChecker* checker_;
   const ClearanceMap* map_;

@@ -38,6 +38,8 @@ struct Path {
   // Index of the first blocked segment (i -> i+1), or -1; first blocked turn knot, or -1.
   int first_blocked_segment = -1;
   int first_blocked_turn = -1;
+  // The robot drives the first segment backwards (it cannot turn onto it where it stands).
+  bool reverse_first = false;
 
   RepairMemory repair;
 

@@ -62,6 +62,7 @@ Planner::Planner(const PlannerSettings& settings, const TriangleShape& robot, st
       route_(checker_, start_footprint_, clearance_, 0.5 * robot.base_m),
       ctx_{&settings_, &checker_, &clearance_, Vec2::Zero(), Vec2::Zero(), &rng_, &evaluator_} {
   credit_.fill(0.5);
+  evaluator_.set_max_reverse_m(settings_.max_reverse_m);
 }
 
 void Planner::SetStart(const Pose2& pose) {

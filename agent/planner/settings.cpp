@@ -48,6 +48,7 @@ const DoubleField kDoubleFields[] = {
     {"knot_reached_m", &PlannerSettings::knot_reached_m, 0.0, 5.0},
     {"switch_heading_rad", &PlannerSettings::switch_heading_rad, 0.0, kPi},
     {"switch_margin_m", &PlannerSettings::switch_margin_m, 0.0, 100.0},
+    {"max_reverse_m", &PlannerSettings::max_reverse_m, 0.0, 5.0},
 };
 
 }  // namespace

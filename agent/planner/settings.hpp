@@ -53,6 +53,9 @@ struct PlannerSettings {
   // searched every route_interval_cycles cycles (and at once for a new goal) and joins the
   // population. [0, 1000000]; 0 switches it off.
   int route_interval_cycles = 200;
+  // A first segment up to this long may be driven backwards when the robot cannot turn onto it
+  // where it stands (the way back out of a pocket too narrow to turn in) [m], [0, 5]; 0: never.
+  double max_reverse_m = 1.0;
 };
 
 // Reads the optional fields of `view` (defaults as above); throws InputError naming file and field.

@@ -9,6 +9,8 @@ namespace {
 constexpr double kTurnInPlaceRad = kPi / 3.0;
 // Turn-rate gain for turning in place [1/s]: a 60-degree error turns at about 3 rad/s.
 constexpr double kSpinGain = 3.0;
+// Driving backwards goes at this share of the speed (no range sensor looks back).
+constexpr double kReverseShare = 0.5;
 
 double MaxTurnRate(const DriveGeometry& g) { return 2.0 * g.max_wheel_speed_mps / g.wheel_base_m; }
 
@@ -58,6 +60,15 @@ Twist PurePursuit(const Pose2& pose, const std::vector<Vec2>& knots, double look
   if (std::abs(alpha) > kTurnInPlaceRad) return {0.0, std::clamp(kSpinGain * alpha, -w_max, w_max)};
   const double v = g.max_wheel_speed_mps;
   return {v, std::clamp(v * 2.0 * std::sin(alpha) / dist, -w_max, w_max)};
+}
+
+Twist ReversePursuit(const Pose2& pose, const Vec2& target, const DriveGeometry& g) {
+  // The robot turned round is driving forwards: its twist, with the speed reversed (the turn
+  // rate is the same for both headings).
+  const Pose2 flipped{pose.x, pose.y, WrapAngle(pose.theta + kPi)};
+  const Twist t = PurePursuit(flipped, {target}, 0.0, g);
+  if (t.v_mps == 0.0) return t;
+  return {-kReverseShare * t.v_mps, kReverseShare * t.omega_rps};
 }
 
 Twist SteerToHeading(const Pose2& pose, double heading_rad, const DriveGeometry& g) {

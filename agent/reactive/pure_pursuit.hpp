@@ -18,6 +18,10 @@ Vec2 CarrotPoint(const Vec2& position, const std::vector<Vec2>& knots, double lo
 Twist PurePursuit(const Pose2& pose, const std::vector<Vec2>& knots, double lookahead_m,
                   const DriveGeometry& geometry);
 
+// Twist that drives backwards to target: turns in place until the rear faces it within 60
+// degrees, then drives the arc through it at half speed.
+Twist ReversePursuit(const Pose2& pose, const Vec2& target, const DriveGeometry& geometry);
+
 // Twist that turns to a heading (turn in place when more than 60 degrees off), at full speed
 // otherwise.
 Twist SteerToHeading(const Pose2& pose, double heading_rad, const DriveGeometry& geometry);

@@ -36,14 +36,21 @@ void MotorControlTask::Run(AgentState& state) {
   WheelSpeeds desired;
   std::optional<WheelSpeeds> intent;  // path following before the slew limit
   bool following = false;
+  bool reversing = false;  // the path's first segment, driven backwards
   if (b.open_loop) {
     desired = ClampKeepTurn(*b.open_loop);
   } else if (b.random_walk) {
     desired = TwistToWheels(walk_.Step(state.pose, state.now_s), geometry_);
+  } else if (b.hold) {
+    // A declared hold (the evader waiting at its hiding point) stands still: following the path
+    // on to a goal it already stands at spun it on the spot until the stuck detector fired.
+    desired = WheelSpeeds{};
   } else if ((state.path && !state.path->knots.empty()) || b.goal) {
-    Twist t = state.path && !state.path->knots.empty()
-                  ? PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_)
-                  : PurePursuit(state.pose, {*b.goal}, lookahead_m_, geometry_);
+    const bool on_path = state.path && !state.path->knots.empty();
+    reversing = on_path && state.path->reverse_first && state.path->knots.size() >= 2;
+    Twist t = reversing ? ReversePursuit(state.pose, state.path->knots[1], geometry_)
+              : on_path ? PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_)
+                        : PurePursuit(state.pose, {*b.goal}, lookahead_m_, geometry_);
     intent = TwistToWheels(t, geometry_);
     if (have_last_turn_) {
       // Slew-limit the turn rate from the last command actually sent; forward speed is scaled
@@ -64,8 +71,9 @@ void MotorControlTask::Run(AgentState& state) {
 
   WheelSpeeds out = desired;
   state.avoidance_active = false;
-  // Backing off is a reverse move: the front range sensors say nothing about it.
-  if (b.avoid_obstacles && !(b.random_walk && walk_.backing_up())) {
+  // Backing off or driving the path's first segment backwards: the front range sensors say nothing
+  // about a reverse move.
+  if (b.avoid_obstacles && !(b.random_walk && walk_.backing_up()) && !reversing) {
     // Following a feasible path, Algorithm 2 reacts only to what the map does not explain.
     const bool on_feasible_path = following && state.path && state.path->feasible;
     const AvoidanceResult r = AvoidObstacles(

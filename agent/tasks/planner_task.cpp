@@ -79,6 +79,7 @@ void PlannerTask::Run(AgentState& state) {
   PlannedPath out;
   out.knots.assign(best.knots.begin(), best.knots.begin() + best.size);
   out.feasible = !best.collides;
+  out.reverse_first = best.reverse_first;
   if (best.collides) {
     const int seg = best.first_blocked_segment < 0 ? best.size : best.first_blocked_segment;
     const int turn = best.first_blocked_turn < 0 ? best.size : best.first_blocked_turn;

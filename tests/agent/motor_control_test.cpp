@@ -134,3 +134,40 @@ TEST(StuckDetector, FlagsNoProgressWhileTryingToMove) {
 
 }  // namespace
 }  // namespace pe::agent
+
+namespace pe::agent {
+namespace {
+
+TEST(MotorControl, DrivesAReverseFirstSegmentBackwards) {
+  const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
+  MotorControlTask task(c, 0.05);
+  AgentState s = StateAt(c, {3.0, 3.0, 0.0}, 0);
+  s.behaviour.goal = Vec2(2.0, 3.0);
+  PlannedPath back{{{3.0, 3.0}, {2.2, 3.05}, {2.0, 3.0}}};
+  back.reverse_first = true;
+  s.path = back;
+  task.Run(s);
+  EXPECT_LT(s.wheels.left, 0.0);
+  EXPECT_LT(s.wheels.right, 0.0);
+  // The same path driven forwards turns round first.
+  back.reverse_first = false;
+  s.path = back;
+  MotorControlTask fresh(c, 0.05);
+  fresh.Run(s);
+  EXPECT_GT(std::abs(s.wheels.left - s.wheels.right), 0.1);
+}
+
+TEST(MotorControl, ADeclaredHoldStandsStill) {
+  const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
+  MotorControlTask task(c, 0.05);
+  AgentState s = StateAt(c, {3.0, 3.0, 0.0}, 0);
+  s.behaviour.goal = Vec2(3.1, 3.1);  // reached, but pure pursuit would still turn to it
+  s.path = PlannedPath{{{3.0, 3.0}, {3.1, 3.1}}};
+  s.behaviour.hold = true;
+  task.Run(s);
+  EXPECT_EQ(s.wheels, WheelSpeeds{});
+  EXPECT_FALSE(s.stuck);
+}
+
+}  // namespace
+}  // namespace pe::agent

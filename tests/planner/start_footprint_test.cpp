@@ -85,3 +85,54 @@ TEST(StartFootprint, ThePlannerFindsAWayOffTheWall) {
 
 }  // namespace
 }  // namespace pe::planner
+
+namespace pe::planner {
+namespace {
+
+// A dead end 20 in wide, closed at the top: wide enough to drive in (band 8 in + cell), too
+// narrow to turn round in (the apex sweeps 12 in). The robot stands in it facing the closed end;
+// the goal lies just outside its mouth, behind the robot.
+OccupancyGrid NarrowDeadEnd() {
+  OccupancyGrid g = test::FreeMap(200);
+  const double half = 10.0 * kRes;
+  test::FillBox(g, 2.0 - half - 0.1, 1.0, 2.0 - half - kRes, 1.9);
+  test::FillBox(g, 2.0 + half + kRes, 1.0, 2.0 + half + 0.1, 1.9);
+  test::FillBox(g, 2.0 - half - 0.1, 1.8, 2.0 + half + 0.1, 1.9);
+  return g;
+}
+
+Planner DeadEndPlanner(double max_reverse_m) {
+  PlannerSettings s;
+  s.clearance_margin_m = 0.05;
+  s.max_reverse_m = max_reverse_m;
+  Planner p(s, TriangleShape{}, 5);
+  p.SetStart({2.0, 1.4, kPi / 2});
+  p.SetGoal({2.0, 0.6});
+  return p;
+}
+
+TEST(ReverseFirst, TooNarrowToTurnTheRobotBacksOutOfADeadEnd) {
+  const OccupancyGrid g = NarrowDeadEnd();
+  Planner planner = DeadEndPlanner(1.0);
+  planner.RunCycles(g, 200);
+  ASSERT_TRUE(planner.BestFeasible());
+  EXPECT_TRUE(planner.Best().reverse_first);
+}
+
+TEST(ReverseFirst, WithoutReversingEveryPathCollidesWhereTheRobotStands) {
+  const OccupancyGrid g = NarrowDeadEnd();
+  Planner planner = DeadEndPlanner(0.0);
+  planner.RunCycles(g, 200);
+  EXPECT_FALSE(planner.BestFeasible());
+  EXPECT_FALSE(planner.Best().reverse_first);
+}
+
+TEST(ReverseFirst, InTheOpenTheRobotTurnsRatherThanReverses) {
+  Planner planner = DeadEndPlanner(1.0);
+  planner.RunCycles(test::FreeMap(200), 200);
+  ASSERT_TRUE(planner.BestFeasible());
+  EXPECT_FALSE(planner.Best().reverse_first);
+}
+
+}  // namespace
+}  // namespace pe::planner
