@@ -95,21 +95,26 @@ void EvaderBehaviour::UpdateHidingPoint(const BehaviourInput& in) {
   const Vec2 here = in.pose.position();
   const SeedCandidates& cands = candidates_.Update(field, here, ss);
   bool need = !hide_ || in.target_unreachable || !cands.Contains(*hide_);
+  bool may_keep = false;
   if (!need && map_changed) {
     const double score = HidingScore(field, *hide_, in.now_s);
     need = std::abs(score - hide_score_) > settings_.score_change * std::max(hide_score_, 1e-9);
+    may_keep = need;
     hide_score_ = score;
   }
   if (!need) return;
   const VisibilityField& scoring = fields_.Scoring(in.belief);
   std::optional<VisibilityChoice> choice;
   if (last_seen_at_) {
-    choice = LeastVisibleFrom(scoring, cands, ss, Watch(scoring, in.now_s), here, *last_seen_at_,
-                              rng_, settings_.evade_radius_m);
+    const double since_s = in.now_s - last_seen_s_;
+    choice =
+        LeastVisibleFrom(scoring, cands, ss, Watch(scoring, in.now_s), here, *last_seen_at_, rng_,
+                         settings_.evade_radius_m, settings_.pursuer_speed_mps * since_s);
   } else {
     choice = MinVisibility(scoring, cands, ss, rng_, here, settings_.evade_radius_m);
   }
   if (!choice) return;  // nowhere to hide: keep heading for the goal
+  if (may_keep && choice->score >= hide_score_ * (1.0 - settings_.keep_margin)) return;
   hide_ = choice->point;
   hide_score_ = choice->score;
 }

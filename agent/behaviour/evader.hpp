@@ -41,8 +41,12 @@ struct EvaderSettings {
   double sight_lost_s = 0.25;   // [0, 5] out of sight this long: line of sight is broken
   double rechoose_hz = 2.0;     // (0, 20] at most this many hiding-point choices per second
   double score_change = 0.1;    // (0, 1] relative score change that re-chooses the hiding point
-  double random_walk_s = 2.0;   // (0, 30] length of a random walk
-  std::uint64_t seed = 1;       // RNG seed (seed placement)
+  // [0, 1] a hiding point re-chosen for a score change must beat the kept one by this share
+  // (the pursuer's keep_margin): without it the evader swung between two about equal points
+  // behind and ahead of it, turning round each time.
+  double keep_margin = 0.05;
+  double random_walk_s = 2.0;  // (0, 30] length of a random walk
+  std::uint64_t seed = 1;      // RNG seed (seed placement)
   // Ablation switch (on in the paper). Off: the evader never flees; a threat sends it straight
   // to evade (go_to_goal -> evade, evade stays evade while the threat lasts).
   bool flee = true;

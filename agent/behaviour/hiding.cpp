@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace pe::behaviour {
 namespace {
@@ -24,7 +25,7 @@ std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
                                                  const SeedSettings& settings,
                                                  const WatchPoints& watch, const Vec2& here,
                                                  const Vec2& threat, std::mt19937_64& rng,
-                                                 double radius_m) {
+                                                 double radius_m, double threat_reach_m) {
   if (candidates.empty()) return std::nullopt;
   const std::vector<Vec2> seeds = radius_m > 0.0
                                       ? candidates.InDisc(here, radius_m, settings.num_seeds, rng)
@@ -32,6 +33,7 @@ std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
   const Vec2 to_threat = threat - here;
   const double threat_m = to_threat.norm();
   std::optional<VisibilityChoice> best;
+  bool best_first = false;  // the evader reaches `best` before the pursuer can
   for (const Vec2& seed : seeds) {
     // Running at the pursuer to hide is no hiding: seeds in a cone towards it are left out.
     const Vec2 to_seed = seed - here;
@@ -40,8 +42,17 @@ std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
         to_seed.dot(to_threat) > kTowardsCos * seed_m * threat_m) {
       continue;
     }
+    // Away from the pursuer (the half-plane beyond the evader) and reached first.
+    const bool first =
+        to_seed.dot(to_threat) < 0.0 && (seed - threat).norm() - threat_reach_m > seed_m;
     const double score = SmartSeedingScore(field, seed, watch.points, watch.weights, settings);
-    if (!best || score < best->score) best = VisibilityChoice{seed, score};
+    // Fewest watch points in sight (the score's whole part) first, then away and reached first,
+    // then the rest of the score (how open the point is).
+    const auto key = [](double s, bool f) { return std::make_tuple(std::floor(s), !f, s); };
+    if (!best || key(score, first) < key(best->score, best_first)) {
+      best = VisibilityChoice{seed, score};
+      best_first = first;
+    }
   }
   return best;
 }

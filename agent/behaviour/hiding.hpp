@@ -26,12 +26,16 @@ WatchPoints ThreatWatchPoints(const VisibilityField& field, const Vec2& threat, 
 
 // Among seeds drawn as MinVisibility draws them (uniform, or within radius_m of `here` when
 // radius_m > 0), the one with the lowest SmartSeedingScore against `watch`; nullopt when no
-// candidate is left.
-std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
-                                                 const SeedCandidates& candidates,
-                                                 const SeedSettings& settings,
-                                                 const WatchPoints& watch, const Vec2& here,
-                                                 const Vec2& threat, std::mt19937_64& rng,
-                                                 double radius_m = 0.0);
+// candidate is left. Seeds in a cone towards the threat never count. Among seeds that see as few
+// watch points (the score's whole part), those away from the threat (beyond the evader, seen from
+// it) that the evader reaches first win: nearer to `here` than to the threat less threat_reach_m
+// (how far the pursuer can have gone since it was seen, at the same speed). A hiding point off to
+// the pursuer's side sent the evader back the way it came, and flee, seeing the pursuer again,
+// turned it round once more (seen: evaders flipping between flee and evade at one spot until the
+// stuck detector fired).
+std::optional<VisibilityChoice> LeastVisibleFrom(
+    const VisibilityField& field, const SeedCandidates& candidates, const SeedSettings& settings,
+    const WatchPoints& watch, const Vec2& here, const Vec2& threat, std::mt19937_64& rng,
+    double radius_m = 0.0, double threat_reach_m = 0.0);
 
 }  // namespace pe::behaviour

@@ -63,6 +63,7 @@ EvaderSettings LoadEvaderSettings(const YamlView& behaviour, std::uint64_t rng_s
   s.sight_lost_s = v.Double("sight_lost_s", 0.0, 5.0, s.sight_lost_s);
   s.rechoose_hz = v.Double("rechoose_hz", 1e-3, 20.0, s.rechoose_hz);
   s.score_change = v.Double("score_change", 1e-6, 1.0, s.score_change);
+  s.keep_margin = v.Double("keep_margin", 0.0, 1.0, s.keep_margin);
   s.random_walk_s = v.Double("random_walk_s", 1e-3, 30.0, s.random_walk_s);
   return s;
 }

@@ -9,7 +9,7 @@
 //             stationary_m, min_leg_points, rechoose_hz, arrive_radius_m, sight_lost_s,
 //             score_change, keep_margin, smart_seeding_timeout_s, random_walk_s}
 //   evader: {evade_radius_m, resume_after_s, sight_lost_s, rechoose_hz, score_change,
-//            random_walk_s}
+//            keep_margin, random_walk_s}
 // The RNG seed is not read here: the agent passes its own (configuration `seed`).
 
 #include "agent/behaviour/evader.hpp"

@@ -33,5 +33,39 @@ TEST(Hiding, TheHidingPointIsOutOfSightOfWhereThePursuerCanBe) {
   EXPECT_LT(to_hide.dot((threat - here).normalized()), std::cos(DegToRad(30.0)));
 }
 
+// Two hiding places out of the pursuer's sight: a pocket south-west of the evader, off to the
+// pursuer's side (outside the 30 degree cone towards it), and one north-east, beyond the evader;
+// the far south-east corner is nearly out of sight too (beyond the vision range). The evader hides
+// beyond itself (east of it here): running back past the pursuer's side to hide turned it round in
+// front of the pursuer. The least visible point alone is in the south-west pocket.
+TEST(Hiding, TheEvaderHidesBeyondItselfNotOffToThePursuersSide) {
+  OccupancyGrid belief(300, 300, kIn, Vec2::Zero(), Cell::kFree);
+  const auto wall = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) belief.Set(x, y, Cell::kOccupied);
+    }
+  };
+  wall(40, 60, 160, 65);  // a pocket south-west of the evader, open to the east only
+  wall(40, 0, 45, 65);
+  wall(200, 150, 205, 299);  // shields the north-east corner (x > 205)
+  wall(205, 150, 260, 155);  // (entered from the right)
+  const VisibilityField field(belief);
+  const Vec2 threat(40 * kIn, 160 * kIn);
+  const Vec2 here(160 * kIn, 120 * kIn);
+  SeedSettings ss;
+  const ReachableSet reach(field, here, ss.passage_clearance_m, ss.start_radius_m);
+  const SeedCandidates cands(field, reach, ss.seed_clearance_m);
+  const WatchPoints watch = ThreatWatchPoints(field, threat, 30 * kIn, HidingSettings{});
+  int beyond = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    const std::optional<VisibilityChoice> hide =
+        LeastVisibleFrom(field, cands, ss, watch, here, threat, rng, 0.0, 10 * kIn);
+    ASSERT_TRUE(hide.has_value());
+    beyond += (hide->point - here).dot(threat - here) < 0.0;
+  }
+  EXPECT_EQ(beyond, 5);
+}
+
 }  // namespace
 }  // namespace pe::behaviour
