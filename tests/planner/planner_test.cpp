@@ -330,3 +330,59 @@ TEST(Planner, FindsTheWayRoundALongWall) {
 
 }  // namespace
 }  // namespace pe::planner
+
+namespace pe::planner {
+namespace {
+
+// Two ways round a box, equally long: the robot must not be sent back and forth between them
+// while the planner refines both (seen: a pursuer dithering 2 s between two ways round until the
+// stuck detector fired). Counts how often the best path's side changes.
+int SideFlips(const PlannerSettings& s, std::uint64_t seed) {
+  OccupancyGrid g = test::FreeMap(200);
+  test::FillBox(g, 2.2, 1.8, 2.8, 3.2);
+  Planner planner(s, TriangleShape{}, seed);
+  planner.SetGoal({4.5, 2.5});
+  int flips = 0, side = 0;
+  Pose2 robot{0.5, 2.5, 0.0};
+  for (int tick = 0; tick < 30; ++tick) {
+    planner.SetStart(robot);
+    planner.RunCycles(g, 25);
+    if (!planner.BestFeasible()) continue;
+    const Path& best = planner.Best();
+    // The robot takes 3 cm along the best path's first segment (a slow robot: the planner sees
+    // many ticks before the way round is decided by where the robot is).
+    const Vec2 d = best.knots[1] - best.knots[0];
+    if (d.norm() > 0.03) {
+      robot = {robot.x + 0.03 * d.x() / d.norm(), robot.y + 0.03 * d.y() / d.norm(),
+               std::atan2(d.y(), d.x())};
+    }
+    double y = 0.0;  // the side: where the path passes the box's middle
+    for (int i = 0; i + 1 < best.size; ++i) {
+      const Vec2 a = best.knots[i], b = best.knots[i + 1];
+      if ((a.x() - 2.5) * (b.x() - 2.5) <= 0.0 && a.x() != b.x()) {
+        y = a.y() + (b.y() - a.y()) * (2.5 - a.x()) / (b.x() - a.x());
+      }
+    }
+    const int now = y > 2.5 ? 1 : -1;
+    flips += side != 0 && now != side;
+    side = now;
+  }
+  return flips;
+}
+
+TEST(Planner, KeepsToOneWayRoundWhileTheOtherIsRefined) {
+  PlannerSettings s;
+  s.clearance_margin_m = 0.05;
+  const auto flips = [&](const PlannerSettings& settings) {
+    int total = 0;
+    for (std::uint64_t seed = 1; seed <= 20; ++seed) total += SideFlips(settings, seed);
+    return total;
+  };
+  const int kept = flips(s);
+  EXPECT_LE(kept, 3) << "over 20 planner seeds (the old 5 cm margin: 4)";
+  s.switch_margin_m = 0.0;
+  EXPECT_GT(flips(s), kept) << "without the hysteresis the robot is sent back and forth more";
+}
+
+}  // namespace
+}  // namespace pe::planner
