@@ -119,11 +119,12 @@ void PursuerBehaviour::UpdateSeed(const BehaviourInput& in) {
   }
   if (!need) return;
 
-  std::optional<VisibilityChoice> choice = Choose(cands, in.belief);
+  const Vec2 here = in.pose.position();
+  std::optional<VisibilityChoice> choice = Choose(cands, in.belief, here);
   if (!choice && mode_ == PursuerMode::kSmartSeeding) {
     // No room around the last sighting: explore instead.
     EnterSearch(PursuerMode::kExplore, in.now_s);
-    choice = Choose(cands, in.belief);
+    choice = Choose(cands, in.belief, here);
   }
   if (!choice) return;  // nowhere to go on this map: keep the previous goal
   ++choices_;
@@ -134,17 +135,29 @@ void PursuerBehaviour::UpdateSeed(const BehaviourInput& in) {
 }
 
 std::optional<VisibilityChoice> PursuerBehaviour::Choose(const SeedCandidates& cands,
-                                                         const OccupancyGrid& belief) {
+                                                         const OccupancyGrid& belief,
+                                                         const Vec2& here) {
   const VisibilityField& field = fields_.Scoring(belief);
   if (mode_ == PursuerMode::kSmartSeeding && !track_.empty()) {
     const std::vector<Vec2> predicted = PredictedPoints(now_s_);
     return SmartSeeding(field, cands, track_.last().position, predicted, settings_.seeds,
                         settings_.smart, rng_);
   }
-  if (settings_.unknown_weight <= 0.0) return MaxVisibility(field, cands, settings_.seeds, rng_);
+  // Seeds nearer than explore_min_hop_m lose to every other (a hop that far is always allowed
+  // when no farther seed is drawn).
+  const double hop2 = settings_.explore_min_hop_m * settings_.explore_min_hop_m;
+  const double near_penalty = -1e9;
+  if (settings_.unknown_weight <= 0.0 && hop2 <= 0.0) {
+    return MaxVisibility(field, cands, settings_.seeds, rng_);
+  }
   // ExploreScore for every seed, with the pruned scoring (the same choice, much cheaper).
-  return MaxVisibility(field, cands, settings_.seeds, rng_,
-                       [this](const Vec2& p) { return UnknownBonus(p); });
+  std::optional<VisibilityChoice> choice = MaxVisibility(
+      field, cands, settings_.seeds, rng_, [this, here, hop2, near_penalty](const Vec2& p) {
+        return ((p - here).squaredNorm() < hop2 ? near_penalty : 0.0) +
+               (settings_.unknown_weight > 0.0 ? UnknownBonus(p) : 0.0);
+      });
+  if (choice && choice->score < 0.5 * near_penalty) choice->score -= near_penalty;  // only near
+  return choice;
 }
 
 void PursuerBehaviour::BuildUnknownTable(const OccupancyGrid& belief) {

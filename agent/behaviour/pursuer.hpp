@@ -42,6 +42,11 @@ struct PursuerSettings {
   // seed's rays saturate at the range, Algorithm 3's sum ties everywhere and the far corners are
   // never visited; this term makes unexplored ground look "more visible", as the paper intends.
   double unknown_weight = 0.5;
+  // [0, 100] explore: a new seed lies at least this far from the robot [m]. On a map it has
+  // seen all of, the most visible seeds are the ones round the middle where it already stands:
+  // arriving, it chose another a few inches off, for ever, and never looked round the corners
+  // (the open map, a circling evader out of sight).
+  double explore_min_hop_m = 1.5;
   // Ablation switches (both on in the paper). use_prediction off: pursue the last sighting and
   // seed without predicted points. smart_seeding off: explore (uniform seeds) once sight is lost.
   bool use_prediction = true;
@@ -73,7 +78,8 @@ class PursuerBehaviour {
   void EnterSearch(PursuerMode mode, double now_s);
   // Chooses or re-chooses the explore / smart seed when due and allowed.
   void UpdateSeed(const BehaviourInput& in);
-  std::optional<VisibilityChoice> Choose(const SeedCandidates& cands, const OccupancyGrid& belief);
+  std::optional<VisibilityChoice> Choose(const SeedCandidates& cands, const OccupancyGrid& belief,
+                                         const Vec2& here);
   double Rescore(const Vec2& target) const;
   // Algorithm 3's score plus the unknown-area term (explore mode).
   double ExploreScore(const Vec2& p) const;

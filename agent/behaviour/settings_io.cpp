@@ -46,6 +46,7 @@ PursuerSettings LoadPursuerSettings(const YamlView& behaviour, std::uint64_t rng
   s.score_change = v.Double("score_change", 1e-6, 1.0, s.score_change);
   s.keep_margin = v.Double("keep_margin", 0.0, 1.0, s.keep_margin);
   s.unknown_weight = v.Double("unknown_weight", 0.0, 10.0, s.unknown_weight);
+  s.explore_min_hop_m = v.Double("explore_min_hop_m", 0.0, 100.0, s.explore_min_hop_m);
   s.smart_seeding_timeout_s =
       v.Double("smart_seeding_timeout_s", 1e-3, 120.0, s.smart_seeding_timeout_s);
   s.random_walk_s = v.Double("random_walk_s", 1e-3, 30.0, s.random_walk_s);

@@ -7,7 +7,8 @@
 //   pursuer: {smart_radius_m, smart_num_seeds, smart_ring_radius_m, smart_ring_points,
 //             window_s, min_time_s, noise_floor_m, min_arc_deg, min_turn_deg, max_radius_m,
 //             stationary_m, min_leg_points, rechoose_hz, arrive_radius_m, sight_lost_s,
-//             score_change, keep_margin, smart_seeding_timeout_s, random_walk_s}
+//             score_change, keep_margin, smart_seeding_timeout_s, random_walk_s,
+//             unknown_weight, explore_min_hop_m}
 //   evader: {evade_radius_m, resume_after_s, sight_lost_s, rechoose_hz, score_change,
 //            keep_margin, random_walk_s}
 // The RNG seed is not read here: the agent passes its own (configuration `seed`).

@@ -39,6 +39,25 @@ TEST_F(PursuerTest, ExploresByMaxVisibilityBeforeSeeingTheEvader) {
   EXPECT_FALSE(out.prediction.has_value());
 }
 
+// A room it has seen all of: each time the pursuer arrives at its seed it hops on at least 1.5 m
+// (explore_min_hop_m). It chose seeds a few inches off round the middle, the most visible place,
+// for ever, and never looked round the corners.
+TEST_F(PursuerTest, ExploringAKnownRoomItHopsOnRatherThanStaysInTheMiddle) {
+  belief_ = Room(300, 300, Cell::kFree);
+  double t = 0.0;
+  pose_ = {In(150, 150).x(), In(150, 150).y(), 0.0};
+  BehaviourOutput out = Step(t);
+  for (int hop = 0; hop < 8; ++hop) {
+    ASSERT_TRUE(out.goal.has_value());
+    const Vec2 arrived = *out.goal;
+    pose_ = {arrived.x(), arrived.y(), 0.0};
+    t += 1.0;
+    out = Step(t);
+    ASSERT_TRUE(out.goal.has_value());
+    EXPECT_GE((*out.goal - arrived).norm(), 1.5) << "hop " << hop;
+  }
+}
+
 TEST_F(PursuerTest, SightGainedPursuesThePredictedPoint) {
   Step(0.0);
   // The evader runs along +x at 30 in/s, 100 in from the pursuer.
