@@ -17,6 +17,8 @@ namespace {
 
 // Seed offset so that the motor task's stream differs from other seeded parts.
 constexpr std::uint64_t kSeedSalt = 0x6d6f746f72ULL;
+// A plan whose first heading swings by more than this between ticks has turned round.
+constexpr double kTurnedRoundRad = 2.0 * kPi / 3.0;
 
 }  // namespace
 
@@ -114,6 +116,19 @@ void MotorControlTask::Run(AgentState& state) {
   // A random walk is not trying: it clears the window, so that following the path afterwards gets
   // a whole window of its own (a window spanning the walk found "no progress" at once whenever
   // the walk had stayed in a pocket, and started walk after walk there).
+  // A plan that turned round (its first heading swung by more than kTurnedRoundRad since the last
+  // tick) is a new attempt: the robot found a dead end ahead and sets off back.
+  if (following && state.path && state.path->knots.size() >= 2) {
+    const Vec2 d = state.path->knots[1] - state.path->knots[0];
+    const double heading = std::atan2(d.y(), d.x());
+    if (have_path_heading_ && std::abs(WrapAngle(heading - path_heading_rad_)) > kTurnedRoundRad) {
+      stuck_.Restart(state.now_s);
+    }
+    path_heading_rad_ = heading;
+    have_path_heading_ = true;
+  } else {
+    have_path_heading_ = false;
+  }
   const WheelSpeeds& want = intent ? *intent : desired;
   const bool trying = !b.random_walk && std::abs(want.left) + std::abs(want.right) > 0.05;
   state.stuck = stuck_.Update(state.now_s, state.pose.position(), trying);

@@ -37,7 +37,9 @@ class MotorControlTask : public Task {
   BlockedReflex reflex_;
   bool blocked_reflex_;
   bool have_last_turn_ = false;
-  bool last_was_path_ = false;  // the last command came from path/goal following, unmodified
+  bool have_path_heading_ = false;
+  double path_heading_rad_ = 0.0;  // the last tick's path, its first segment's heading
+  bool last_was_path_ = false;     // the last command came from path/goal following, unmodified
 };
 
 }  // namespace pe::agent

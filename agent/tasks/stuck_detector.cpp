@@ -5,6 +5,13 @@ namespace pe::agent {
 StuckDetector::StuckDetector(double window_s, double distance_m)
     : window_s_(window_s), distance_m_(distance_m) {}
 
+void StuckDetector::Restart(double now_s) {
+  if (now_s - restarted_s_ < window_s_) return;
+  restarted_s_ = now_s;
+  history_.clear();
+  stuck_ = false;
+}
+
 bool StuckDetector::Update(double now_s, const Vec2& position, bool trying_to_move) {
   if (!trying_to_move) {
     history_.clear();

@@ -171,3 +171,36 @@ TEST(MotorControl, ADeclaredHoldStandsStill) {
 
 }  // namespace
 }  // namespace pe::agent
+
+namespace pe::agent {
+namespace {
+
+// A U-turn (the plan turned round at a dead end) restarts the window once: driving 1 m into a
+// pocket and 1 m back out within 3 s is progress. A plan that keeps turning round is still found
+// stuck within two windows.
+TEST(StuckDetector, AUTurnRestartsTheWindowOncePerWindow) {
+  StuckDetector d(3.0, 0.4572);
+  const auto at = [](double t) {  // 0.6 m/s into the pocket for 1.5 s, then back out
+    return Vec2(1.0 + 0.6 * (t <= 1.5 ? t : 3.0 - t), 1.0);
+  };
+  double t = 0.0;
+  for (; t <= 1.5 + 1e-9; t += 0.05) d.Update(t, at(t), true);
+  d.Restart(t);
+  for (; t <= 3.1; t += 0.05) d.Update(t, at(t), true);
+  EXPECT_FALSE(d.stuck()) << "the U-turn at 1.5 s started a new window";
+  StuckDetector plain(3.0, 0.4572);
+  for (double s = 0.0; s <= 3.1; s += 0.05) plain.Update(s, at(s), true);
+  EXPECT_TRUE(plain.stuck()) << "without the restart the window spans the U-turn";
+
+  // Turning round every second while standing still: the second restart in a window is ignored.
+  StuckDetector dither(3.0, 0.4572);
+  bool fired = false;
+  for (double s = 0.0; s <= 6.1 && !fired; s += 0.05) {
+    if (std::fmod(s + 1e-9, 1.0) < 0.05) dither.Restart(s);
+    fired = dither.Update(s, {1.0, 1.0}, true);
+  }
+  EXPECT_TRUE(fired);
+}
+
+}  // namespace
+}  // namespace pe::agent
