@@ -47,7 +47,7 @@ struct PlannerSettings {
   // Following the robot and switching paths.
   double knot_reached_m = 0.1;      // [0, 5] a knot this close to the robot is dropped
   double switch_heading_rad = 0.1;  // [0, pi] first-segment turn that counts as a jerk
-  double switch_margin_m = 1.0;    // [0, 100] a jerky switch must gain at least this much F
+  double switch_margin_m = 1.0;     // [0, 100] a jerky switch must gain at least this much F
 
   // Route seeding (grid_route.hpp): while no path held is feasible, a grid route to the goal is
   // searched every route_interval_cycles cycles (and at once for a new goal) and joins the
