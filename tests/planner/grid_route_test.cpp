@@ -24,12 +24,8 @@ OccupancyGrid DeadEnd(bool closed_below) {
 
 Planner MakePlanner(int route_interval_cycles) {
   PlannerSettings s;
-  s.clearance_margin_m = 0.05;
   s.route_interval_cycles = route_interval_cycles;
-  Planner p(s, TriangleShape{}, 3);
-  p.SetStart({2.0, 3.0, kPi / 2});
-  p.SetGoal({2.0, 4.6});
-  return p;
+  return test::PlannerFor(s, {2.0, 3.0, kPi / 2}, {2.0, 4.6}, 3);
 }
 
 TEST(GridRoute, ThePlannerGetsOutOfADeadEndByTheLongWayRound) {

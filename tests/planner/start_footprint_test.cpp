@@ -103,12 +103,8 @@ OccupancyGrid NarrowDeadEnd() {
 
 Planner DeadEndPlanner(double max_reverse_m) {
   PlannerSettings s;
-  s.clearance_margin_m = 0.05;
   s.max_reverse_m = max_reverse_m;
-  Planner p(s, TriangleShape{}, 5);
-  p.SetStart({2.0, 1.4, kPi / 2});
-  p.SetGoal({2.0, 0.6});
-  return p;
+  return test::PlannerFor(s, {2.0, 1.4, kPi / 2}, {2.0, 0.6}, 5);
 }
 
 TEST(ReverseFirst, TooNarrowToTurnTheRobotBacksOutOfADeadEnd) {

@@ -1,6 +1,9 @@
 #pragma once
 // Small hand-made belief maps for the planner tests.
 
+#include <cstdint>
+
+#include "agent/planner/planner.hpp"
 #include "common/grid.hpp"
 
 namespace pe::planner::test {
@@ -20,6 +23,17 @@ inline void FillBox(OccupancyGrid& g, double x0, double y0, double x1, double y1
       if (c.x() >= x0 && c.x() <= x1 && c.y() >= y0 && c.y() <= y1) g.Set(ix, iy, Cell::kOccupied);
     }
   }
+}
+
+// A planner for the paper's robot with the agent's 5 cm margin, started at `start` (knot 0) and
+// heading for `goal`.
+inline Planner PlannerFor(PlannerSettings settings, const Pose2& start, const Vec2& goal,
+                          std::uint64_t seed) {
+  settings.clearance_margin_m = 0.05;
+  Planner planner(settings, TriangleShape{}, seed);
+  planner.SetStart(start);
+  planner.SetGoal(goal);
+  return planner;
 }
 
 }  // namespace pe::planner::test
