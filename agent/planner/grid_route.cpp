@@ -27,7 +27,6 @@ bool GridRoute::Passable(int ix, int iy) const {
 
 std::optional<std::vector<Vec2>> GridRoute::Find(const Pose2& start, const Vec2& goal,
                                                  int max_knots, double free_radius_m) {
-  ++searches_;
   const int w = map_->width(), h = map_->height();
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h);
   if (g_.size() != n) {

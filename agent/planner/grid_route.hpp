@@ -30,7 +30,7 @@ class GridRoute {
   std::optional<std::vector<Vec2>> Find(const Pose2& start, const Vec2& goal, int max_knots,
                                         double free_radius_m);
 
-  std::uint64_t searches() const { return searches_; }
+  // Cells expanded by every search so far (the search's cost).
   std::uint64_t cells_expanded() const { return expanded_; }
 
  private:
@@ -49,7 +49,6 @@ class GridRoute {
   std::vector<std::int32_t> parent_;
   std::vector<std::uint32_t> stamp_;  // g_ and parent_ hold for the search of this stamp
   std::uint32_t search_ = 0;
-  std::uint64_t searches_ = 0;
   std::uint64_t expanded_ = 0;
 };
 

@@ -428,6 +428,7 @@ PlannerStats Planner::stats() const {
   for (int i = 0; i < kOpCount; ++i) s.op_probability[i] = (1.0 - walk) * p[i];
   s.op_probability[static_cast<int>(Op::kWalk)] = walk;
   s.map_version = clearance_.version();
+  s.route_cells_expanded = route_.cells_expanded();
   s.evaluator = evaluator_.counters();
   return s;
 }

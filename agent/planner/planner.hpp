@@ -47,6 +47,7 @@ struct PlannerStats {
   std::uint64_t progressive_improvements = 0;   // of those, children better than their parent
   std::uint64_t route_searches = 0;             // grid routes looked for (no feasible path held)
   std::uint64_t routes_seeded = 0;              // of those, routes that joined the population
+  std::uint64_t route_cells_expanded = 0;       // the searches' cost: A* cells expanded
   std::array<std::uint64_t, kOpCount> op_uses{};
   std::array<std::uint64_t, kOpCount> op_improvements{};  // child better than its parent
   std::array<double, kOpCount> op_probability{};
