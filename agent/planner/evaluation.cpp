@@ -83,7 +83,9 @@ Evaluator::Evaluator(const TriangleShape& robot, const FootprintChecker& checker
       checker_(&checker),
       map_(&map),
       segments_(std::size_t{1} << kCacheBits),
-      turns_(std::size_t{1} << kCacheBits) {}
+      turns_(std::size_t{1} << kCacheBits),
+      start_turns_(std::size_t{1} << kStartCacheBits),
+      start_segments_(std::size_t{1} << kStartCacheBits) {}
 
 namespace {
 
@@ -144,6 +146,32 @@ bool Evaluator::TurnFree(const Vec2& p, double h_in, double h_out) {
   return e.free;
 }
 
+bool Evaluator::StartTurnFree(const Vec2& p, double h_in, double h_out) {
+  const std::uint64_t h = Mix(Mix(Mix(Mix(3, p.x()), p.y()), h_in), h_out);
+  StartEntry& e = start_turns_[h >> (64 - kStartCacheBits)];
+  const std::uint64_t v = map_->version();
+  if (e.version == v && e.k0 == p.x() && e.k1 == p.y() && e.k2 == h_in && e.k3 == h_out) {
+    return e.free;
+  }
+  e = {p.x(), p.y(), h_in, h_out, 0.0, v, start_.TurnFree(p, h_in, h_out), {}};
+  return e.free;
+}
+
+FootprintChecker::Hits Evaluator::StartSegmentHits(const Vec2& a, const Vec2& b, double heading,
+                                                   const FootprintChecker::Hits& hits) {
+  if (hits.runs == 0) return hits;
+  // The hits in are SegmentCollisions(a, b) on this map version: a function of the key too.
+  const std::uint64_t h = Mix(Mix(Mix(Mix(Mix(4, a.x()), a.y()), b.x()), b.y()), heading);
+  StartEntry& e = start_segments_[h >> (64 - kStartCacheBits)];
+  const std::uint64_t v = map_->version();
+  if (e.version == v && e.k0 == a.x() && e.k1 == a.y() && e.k2 == b.x() && e.k3 == b.y() &&
+      e.k4 == heading) {
+    return e.hits;
+  }
+  e = {a.x(), a.y(), b.x(), b.y(), heading, v, false, start_.SegmentHits(a, b, heading, hits)};
+  return e.hits;
+}
+
 double Evaluator::TurnDeficit(const Vec2& p) const {
   // How much closer than the apex radius the knot is to an obstacle: a slope out of the corner.
   return std::max(0.0, checker_->radii().outer_m - map_->ClearanceLowerBound(p));
@@ -166,7 +194,7 @@ void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation&
     // Knot 0 is where the robot stands: a conservative failure there is settled exactly.
     const bool at_robot = i == 0;
     const auto turn_free = [&](double to) {
-      return TurnFree(a, h_prev, to) || (at_robot && start_.TurnFree(a, h_prev, to));
+      return TurnFree(a, h_prev, to) || (at_robot && StartTurnFree(a, h_prev, to));
     };
     bool turn_ok = turn_free(h);
     // The body's heading along the segment: the segment's own, or (the first segment, when the
@@ -188,7 +216,7 @@ void Evaluator::Evaluate(Path& path, double start_heading_rad, const Evaluation&
       if (path.first_blocked_turn < 0) path.first_blocked_turn = i;
     }
     FootprintChecker::Hits hits = SegmentCollisions(a, b);
-    if (at_robot) hits = start_.SegmentHits(a, b, body, hits);
+    if (at_robot) hits = StartSegmentHits(a, b, body, hits);
     if (hits.runs > 0) {
       collisions += hits.runs;
       blocked_cells += hits.cells;

@@ -131,6 +131,19 @@ class Evaluator {
   };
   bool TurnFree(const Vec2& p, double h_in, double h_out);
   double TurnDeficit(const Vec2& p) const;
+  // StartFootprint's exact checks, remembered until the map changes: every child of a cycle
+  // starts at the robot, and most keep their parent's first knot, so within a tick the same few
+  // sweeps were done again for each of them.
+  bool StartTurnFree(const Vec2& p, double h_in, double h_out);
+  FootprintChecker::Hits StartSegmentHits(const Vec2& a, const Vec2& b, double h,
+                                          const FootprintChecker::Hits& hits);
+  static constexpr int kStartCacheBits = 8;
+  struct StartEntry {
+    double k0, k1, k2, k3, k4;    // the inputs
+    std::uint64_t version = 0;    // 0 = empty
+    bool free = false;            // turns
+    FootprintChecker::Hits hits;  // segments
+  };
 
   double apex_m_;
   double max_reverse_m_ = 0.0;
@@ -139,6 +152,8 @@ class Evaluator {
   const ClearanceMap* map_;
   std::vector<SegmentEntry> segments_;
   std::vector<TurnEntry> turns_;
+  std::vector<StartEntry> start_turns_;
+  std::vector<StartEntry> start_segments_;
   Counters counters_;
 };
 
