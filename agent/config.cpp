@@ -189,6 +189,7 @@ AgentConfig FromView(const YamlView& root) {
         d.Double("exit_after_silence_s", kTiny, 86400.0, w.exit_after_silence_s);
     w.startup_timeout_s = d.Double("startup_timeout_s", kTiny, 86400.0, w.startup_timeout_s);
   }
+  root.RejectUnknownKeys();
   return c;
 }
 

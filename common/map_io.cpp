@@ -16,7 +16,7 @@ namespace {
 
 cv::Vec3b ReadRgb(const YamlView& view, const std::string& key) {
   if (!view.Has(key)) view.Fail(key, "missing required field");
-  const YAML::Node n = view.node()[key];
+  const YAML::Node n = view.Raw(key);
   if (!n.IsSequence() || n.size() != 3)
     view.Fail(key, "expected a list of three numbers [r, g, b]");
   cv::Vec3b rgb;
@@ -128,7 +128,7 @@ MapData LoadMap(const std::string& yaml_path) {
   map.image_path = image_path.lexically_normal().string();
   const double resolution_m = y.Double("resolution", 1e-4, 100.0);
   if (!y.Has("origin")) y.Fail("origin", "missing required field");
-  const YAML::Node o = y.node()["origin"];
+  const YAML::Node o = y.Raw("origin");
   if (!o.IsSequence() || o.size() != 3) y.Fail("origin", "expected [x, y, yaw]");
   double origin[3] = {0, 0, 0};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -147,7 +147,7 @@ MapData LoadMap(const std::string& yaml_path) {
   bool negate = false;
   if (y.Has("negate")) {
     // map_server writes 0/1; accept those as well as true/false.
-    const YAML::Node n = y.node()["negate"];
+    const YAML::Node n = y.Raw("negate");
     if (n.IsScalar() && (n.Scalar() == "0" || n.Scalar() == "1")) {
       negate = n.Scalar() == "1";
     } else {
@@ -169,6 +169,15 @@ MapData LoadMap(const std::string& yaml_path) {
       map.obstacle_colours.push_back(r);
     }
   }
+  // map_server's `mode`: trinary (the default) and scale both classify by occupied_thresh here
+  // (free and unknown are one class in a world picture); raw values are not occupancy.
+  const std::string mode = y.String("mode", "trinary");
+  if (mode == "raw") {
+    y.Fail("mode", "'raw' (pixel values as occupancy) is not supported; use trinary or scale");
+  } else if (mode != "trinary" && mode != "scale") {
+    y.Fail("mode", "expected 'trinary', 'scale' or 'raw', got '" + mode + "'");
+  }
+  y.RejectUnknownKeys();
   if (!std::filesystem::exists(map.image_path)) {
     throw InputError(y.Where("image") + ": picture '" + map.image_path + "' not found");
   }

@@ -25,7 +25,7 @@ std::string ReadText(const std::string& path) {
 std::array<double, 3> ReadTriple(const YamlView& v, const std::string& key, double min, double max,
                                  const std::array<double, 3>& fallback) {
   if (!v.Has(key)) return fallback;
-  const YAML::Node n = v.node()[key];
+  const YAML::Node n = v.Raw(key);
   if (!n.IsSequence() || n.size() != 3) v.Fail(key, "expected a list of three numbers");
   std::array<double, 3> out{};
   for (std::size_t i = 0; i < 3; ++i) {
@@ -47,7 +47,7 @@ std::array<double, 3> ReadTriple(const YamlView& v, const std::string& key, doub
 
 std::uint64_t ReadSeed(const YamlView& v) {
   if (!v.Has("seed")) return 1;
-  const YAML::Node n = v.node()["seed"];
+  const YAML::Node n = v.Raw("seed");
   long long s = 0;
   try {
     if (!n.IsScalar()) v.Fail("seed", "expected an integer");
@@ -162,6 +162,7 @@ Scenario LoadScenario(const std::string& path) {
     y.Fail("robots", "expected exactly one pursuer, found " + std::to_string(pursuers));
   }
   if (evaders < 1) y.Fail("robots", "expected at least one evader, found none");
+  y.RejectUnknownKeys();
   return s;
 }
 

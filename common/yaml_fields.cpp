@@ -1,5 +1,6 @@
 #include "common/yaml_fields.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -27,18 +28,77 @@ void YamlView::Fail(const std::string& key, const std::string& what) const {
   throw InputError(Where(key) + ": " + what);
 }
 
-bool YamlView::Has(const std::string& key) const { return node_.IsMap() && node_[key]; }
+void YamlView::Note(const std::string& key) const {
+  if (!node_.IsMap()) return;
+  auto [it, added] = ledger_->maps.try_emplace(path_);
+  if (added) {
+    it->second.node = node_;
+    ledger_->order.push_back(path_);
+  }
+  it->second.keys.insert(key);
+}
+
+bool YamlView::Has(const std::string& key) const {
+  Note(key);
+  return node_.IsMap() && node_[key];
+}
+
+YAML::Node YamlView::Raw(const std::string& key) const {
+  Note(key);
+  if (!node_.IsMap()) return YAML::Node();
+  const YAML::Node& map = node_;  // const: a missing key must not be inserted
+  return map[key];
+}
+
+void YamlView::RejectUnknownKeys() const {
+  for (const std::string& path : ledger_->order) {
+    const Asked& asked = ledger_->maps.at(path);
+    for (const auto& kv : asked.node) {
+      const std::string key = kv.first.Scalar();
+      if (asked.keys.count(key)) continue;
+      const YamlView at(asked.node, file_, path, ledger_);
+      const std::string near = NearestWord(key, asked.keys);
+      at.Fail(key, near.empty() ? "unknown key" : "unknown key (did you mean '" + near + "'?)");
+    }
+  }
+}
+
+std::string NearestWord(const std::string& word, const std::set<std::string>& candidates) {
+  std::string best;
+  std::size_t best_d = std::string::npos;
+  std::vector<std::size_t> row(word.size() + 1);
+  for (const std::string& c : candidates) {
+    // Levenshtein distance, one row at a time.
+    for (std::size_t j = 0; j <= word.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= c.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= word.size(); ++j) {
+        const std::size_t up = row[j];
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (c[i - 1] == word[j - 1] ? 0 : 1)});
+        diag = up;
+      }
+    }
+    if (row[word.size()] < best_d) {
+      best_d = row[word.size()];
+      best = c;
+    }
+  }
+  return best;
+}
 
 YAML::Node YamlView::Field(const std::string& key) const {
+  Note(key);
   if (!node_.IsMap()) Fail("", "expected a mapping");
-  YAML::Node n = node_[key];
+  const YAML::Node& map = node_;
+  YAML::Node n = map[key];
   if (!n) Fail(key, "missing required field");
   return n;
 }
 
 YamlView YamlView::Child(const std::string& key) const {
   YAML::Node n = Field(key);
-  return YamlView(n, file_, path_.empty() ? key : path_ + "." + key);
+  return YamlView(n, file_, path_.empty() ? key : path_ + "." + key, ledger_);
 }
 
 std::size_t YamlView::Size() const { return node_.IsSequence() ? node_.size() : 0; }
@@ -46,7 +106,7 @@ std::size_t YamlView::Size() const { return node_.IsSequence() ? node_.size() : 
 YamlView YamlView::Element(std::size_t i) const {
   std::ostringstream p;
   p << path_ << "[" << i << "]";
-  return YamlView(node_[i], file_, p.str());
+  return YamlView(node_[i], file_, p.str(), ledger_);
 }
 
 double YamlView::Double(const std::string& key, double min, double max) const {

@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "common/geometry.hpp"
+#include "common/input_error.hpp"
 
 namespace pe::planner {
 namespace {
@@ -52,15 +53,6 @@ const DoubleField kDoubleFields[] = {
 };
 
 }  // namespace
-
-PlannerSettings LoadPlannerSettings(const YamlView& view) {
-  PlannerSettings s;
-  for (const IntField& f : kIntFields) s.*f.member = view.Int(f.name, f.min, f.max, s.*f.member);
-  for (const DoubleField& f : kDoubleFields) {
-    s.*f.member = view.Double(f.name, f.min, f.max, s.*f.member);
-  }
-  return s;
-}
 
 void ValidatePlannerSettings(const PlannerSettings& s, const std::string& where) {
   const auto fail = [&](const char* name, double v, double lo, double hi) {

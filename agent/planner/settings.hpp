@@ -1,10 +1,10 @@
 #pragma once
-// Settings of the evolutionary path planner. Every field has its unit, range and default; the YAML
-// loader enforces the ranges and names the file and field on bad input.
+// Settings of the evolutionary path planner. Every field has its unit, range and default;
+// ValidatePlannerSettings enforces the ranges (the agent configuration sets the planner's fields).
 
 #include <string>
 
-#include "common/yaml_fields.hpp"
+#include "common/input_error.hpp"  // ValidatePlannerSettings throws it
 
 namespace pe::planner {
 
@@ -57,9 +57,6 @@ struct PlannerSettings {
   // where it stands (the way back out of a pocket too narrow to turn in) [m], [0, 5]; 0: never.
   double max_reverse_m = 1.0;
 };
-
-// Reads the optional fields of `view` (defaults as above); throws InputError naming file and field.
-PlannerSettings LoadPlannerSettings(const YamlView& view);
 
 // Throws InputError("<where>: <field>: ...") when a field is out of range.
 void ValidatePlannerSettings(const PlannerSettings& s, const std::string& where = "planner");

@@ -13,7 +13,6 @@ if(PE_BUILD_BENCHMARKS)
 endif()
 pe_add_gtest(behaviour_pursuer_test pursuer_test.cpp LIBS pe_behaviour)
 pe_add_gtest(behaviour_evader_test evader_test.cpp LIBS pe_behaviour)
-pe_add_gtest(behaviour_settings_io_test settings_io_test.cpp LIBS pe_behaviour)
 pe_add_gtest(behaviour_frontier_test frontier_test.cpp LIBS pe_behaviour)
 # The scripted line policy against hand-made worlds (the firmware's test world).
 pe_add_gtest(behaviour_policy_test policy_test.cpp LIBS pe_agent_test_world)

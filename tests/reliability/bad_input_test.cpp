@@ -36,6 +36,26 @@ const std::map<std::string, std::string>& Files() {
     text.replace(text.find("../arena.yaml"), 13, SourcePath("maps/arena.yaml"));
     text.replace(text.find("time_limit_s: 120"), 17, "time_limit_s: -5");
     write("badfield.yaml", text);
+    // ... with a misspelt key, which must not silently leave the default in force.
+    std::string typo = ss.str();
+    typo.replace(typo.find("../arena.yaml"), 13, SourcePath("maps/arena.yaml"));
+    typo.replace(typo.find("max_wheel_speed_mps:"), 20, "max_wheel_speed_mp:");
+    write("typo.yaml", typo);
+    // A map with a misspelt key, a map in map_server's raw mode, and scenarios that use them.
+    const std::string map_head = "image: " + SourcePath("maps/arena.png") +
+                                 "\nresolution: 0.0254\norigin: [0.0, 0.0, 0.0]\n";
+    write("typomap.yaml", map_head + "ocupied_thresh: 0.6\n");
+    write("rawmap.yaml", map_head + "mode: raw\n");
+    for (const char* m : {"typomap", "rawmap"}) {
+      std::string t = ss.str();
+      t.replace(t.find("../arena.yaml"), 13, dir + "/" + m + ".yaml");
+      write(std::string(m) + "_scenario.yaml", t);
+    }
+    write("typoagent.yaml",
+          "robot: {id: E1, role: evader}\ngoal: {x_m: 1.0, y_m: 1.0}\n"
+          "behaviour: {flee: true, evdae: false}\n");
+    write("typoexperiment.yaml",
+          "scenarios: [{name: a, file: " + ArenaScenario() + "}]\nepisods: 3\n");
     f["missing"] = dir + "/no_such_file.yaml";
     f["nodir"] = dir + "/no_such_dir/out";
     f["arena"] = ArenaScenario();
@@ -65,6 +85,11 @@ std::vector<Row> Rows() {
       {"pe_sim", {"@binary.yaml"}, "@binary.yaml"},
       {"pe_sim", {"@list.yaml"}, "@list.yaml"},
       {"pe_sim", {"@badfield.yaml"}, "time_limit_s"},
+      {"pe_sim",
+       {"@typo.yaml"},
+       "robots[0].max_wheel_speed_mp: unknown key (did you mean 'max_wheel_speed_mps'?)"},
+      {"pe_sim", {"@typomap_scenario.yaml"}, "ocupied_thresh: unknown key (did you mean"},
+      {"pe_sim", {"@rawmap_scenario.yaml"}, "mode: 'raw'"},
       {"pe_sim", {"@arena", "--frobnicate"}, "--frobnicate"},
       {"pe_sim", {"@arena", "--mode", "warp"}, "--mode"},
       {"pe_sim", {"@arena", "--speed", "fast"}, "--speed"},
@@ -82,12 +107,16 @@ std::vector<Row> Rows() {
       {"pe_agent", {"--role", "evader", "--id", "E1", "--config", "@empty.yaml"}, "@empty.yaml"},
       {"pe_agent", {"--role", "evader", "--id", "E1", "--config", "@binary.yaml"}, "@binary.yaml"},
       {"pe_agent", {"--role", "wizard", "--id", "E1", "--config", "@arena"}, "wizard"},
+      {"pe_agent",
+       {"--role", "evader", "--id", "E1", "--config", "@typoagent.yaml"},
+       "behaviour.evdae: unknown key (did you mean 'evade'?)"},
       {"pe_agent", {"--role", "evader", "--id", "E1", "--config", "@arena", "--bogus"}, "--bogus"},
       // pe_run
       {"pe_run", {}, "scenario"},
       {"pe_run", {"@missing"}, "@missing"},
       {"pe_run", {"@garbage.yaml"}, "@garbage.yaml"},
       {"pe_run", {"@badfield.yaml"}, "time_limit_s"},
+      {"pe_run", {"@typo.yaml"}, "max_wheel_speed_mp: unknown key"},
       {"pe_run", {"@arena", "--seed", "many"}, "--seed"},
       {"pe_run", {"@arena", "--mode", "warp"}, "--mode"},
       {"pe_run", {"@arena", "--timeout-s", "0"}, "--timeout-s"},
@@ -98,6 +127,9 @@ std::vector<Row> Rows() {
       {"pe_experiment", {"@missing"}, "@missing"},
       {"pe_experiment", {"@garbage.yaml"}, "@garbage.yaml"},
       {"pe_experiment", {"@list.yaml"}, "@list.yaml"},
+      {"pe_experiment",
+       {"@typoexperiment.yaml"},
+       "episods: unknown key (did you mean 'episodes'?)"},
       {"pe_experiment", {"--jobs", "0"}, "--jobs"},
       {"pe_experiment", {"--episodes", "-2"}, "--episodes"},
       {"pe_experiment", {"--frobnicate"}, "--frobnicate"},

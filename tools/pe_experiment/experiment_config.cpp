@@ -51,6 +51,7 @@ ExperimentConfig LoadExperimentConfig(const std::string& path) {
       c.agent_settings[kv.first.as<std::string>()] = kv.second.as<std::string>();
     }
   }
+  root.RejectUnknownKeys();  // agent_settings' own keys are checked as --set overrides
   return c;
 }
 
