@@ -12,6 +12,7 @@
 #include <random>
 #include <sstream>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 #include "common/scenario.hpp"
@@ -163,7 +164,8 @@ int main(int argc, char** argv) {
   app.add_option("--speed", opt.speed, "realtime: simulated seconds per wall second")
       ->check(CLI::Range(0.01, 1000.0))
       ->capture_default_str();
-  app.add_option("--seed", opt.seed, "episode seed (overrides the scenario's)");
+  app.add_option("--seed", opt.seed, "episode seed (overrides the scenario's)")
+      ->check(pe::SeedCheck());
   app.add_option("--nonce", opt.nonce, "episode nonce (default: random)");
   app.add_option("--lcm-url", opt.lcm_url, "LCM URL (default: LCM's own)");
   app.add_option("--resend-ms", opt.resend_ms, "lockstep: resend an unanswered frame after [ms]")

@@ -95,6 +95,7 @@ std::vector<Row> Rows() {
       {"pe_sim", {"@arena", "--speed", "fast"}, "--speed"},
       {"pe_sim", {"@arena", "--speed", "-3"}, "--speed"},
       {"pe_sim", {"@arena", "--seed", "1.5x"}, "--seed"},
+      {"pe_sim", {"@arena", "--seed", "-3"}, "--seed"},  // refused, not wrapped to 2^64 - 3
       {"pe_sim", {"@arena", "--watchdog-s", "-1"}, "--watchdog-s"},
       {"pe_sim", {"@arena", "--test-drop-frames", "1.5"}, "--test-drop-frames"},
       {"pe_sim", {"@arena", "--truth-out", "@nodir"}, "--truth-out"},
@@ -118,6 +119,7 @@ std::vector<Row> Rows() {
       {"pe_run", {"@badfield.yaml"}, "time_limit_s"},
       {"pe_run", {"@typo.yaml"}, "max_wheel_speed_mp: unknown key"},
       {"pe_run", {"@arena", "--seed", "many"}, "--seed"},
+      {"pe_run", {"@arena", "--seed", "-3"}, "--seed"},
       {"pe_run", {"@arena", "--mode", "warp"}, "--mode"},
       {"pe_run", {"@arena", "--timeout-s", "0"}, "--timeout-s"},
       {"pe_run", {"@arena", "--set", "novalue"}, "novalue"},
@@ -142,6 +144,7 @@ std::vector<Row> Rows() {
       {"pe_mapgen", {"--out", "@nodir"}, "@nodir"},
       {"pe_mapgen", {"--out", "@nodir", "--kind", "maze"}, "--kind"},
       {"pe_mapgen", {"--out", "@nodir", "--seed", "x"}, "--seed"},
+      {"pe_mapgen", {"--out", "@nodir", "--seed", "-1"}, "--seed"},
       // pe_relay
       {"pe_relay", {}, "--in"},
       {"pe_relay",

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/launch/episode.hpp"
 
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   app.add_option("--first-seed", first_seed, "Seed of the first episode (then +1 each)")
+      ->check(pe::SeedCheck())
       ->capture_default_str();
   try {
     app.parse(argc, argv);

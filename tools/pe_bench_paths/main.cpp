@@ -18,6 +18,7 @@
 
 #include "agent/planner/obstacle_field.hpp"
 #include "agent/planner/planner.hpp"
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 #include "tools/pe_bench_paths/reference_paths.hpp"
@@ -112,7 +113,7 @@ int main(int argc, char** argv) {
   app.add_option("--population", population, "paths in the population")
       ->check(CLI::Range(2, 256))
       ->capture_default_str();
-  app.add_option("--seed", seed, "planner seed")->capture_default_str();
+  app.add_option("--seed", seed, "planner seed")->check(pe::SeedCheck())->capture_default_str();
   app.add_option("--random-maps", random_maps, "seeded random obstacle fields (seeds 1..N)")
       ->check(CLI::Range(0, 100))
       ->capture_default_str();

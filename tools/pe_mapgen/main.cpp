@@ -6,6 +6,7 @@
 #include <iostream>
 #include <opencv2/imgcodecs.hpp>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/pe_mapgen/mapgen.hpp"
 
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   std::string out;
   std::string kind = "arena";
   app.add_option("--seed", seed, "first seed to try (the next ones follow if a check fails)")
+      ->check(pe::SeedCheck())
       ->capture_default_str();
   app.add_option("--out", out, "output path without extension, e.g. maps/arena")->required();
   app.add_option("--kind", kind, "arena (Fig. 4 like) or open (few obstacles)")

@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <string_view>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/pe_relay/echo_filter.hpp"
 #include "tools/pe_relay/lossy_link.hpp"
@@ -77,7 +78,9 @@ int main(int argc, char** argv) {
                  "Probability of holding a message back until after the next one")
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
-  app.add_option("--seed", seed, "Seed of the fault generator")->capture_default_str();
+  app.add_option("--seed", seed, "Seed of the fault generator")
+      ->check(pe::SeedCheck())
+      ->capture_default_str();
   app.add_option("--hold-ms", hold_ms, "Longest wait for a held message's follower [ms]")
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();

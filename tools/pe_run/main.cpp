@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/launch/agent_configs.hpp"
 #include "tools/launch/episode.hpp"
@@ -29,7 +30,8 @@ int main(int argc, char** argv) {
   std::string pursuer_policy, evader_policy;
   std::vector<std::string> overrides;
   app.add_option("scenario", request.scenario_path, "Scenario YAML file")->required();
-  auto* seed_opt = app.add_option("--seed", seed, "Episode seed (default: the scenario's)");
+  auto* seed_opt = app.add_option("--seed", seed, "Episode seed (default: the scenario's)")
+                       ->check(pe::SeedCheck());
   app.add_option("--mode", request.mode, "Clock mode")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();

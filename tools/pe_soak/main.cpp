@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/launch/episode.hpp"
 #include "tools/pe_soak/proc_scan.hpp"
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1000000));
   app.add_option("scenario", scenario, "Scenario YAML file")->capture_default_str();
   app.add_option("--first-seed", first_seed, "Seed of the first episode (then +1 each)")
+      ->check(pe::SeedCheck())
       ->capture_default_str();
   app.add_option("--sample-ms", sample_ms, "Sampling period of /proc [ms]")
       ->check(CLI::Range(1, 10000))

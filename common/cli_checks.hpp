@@ -1,0 +1,23 @@
+#pragma once
+// Command-line checks shared by the programs (CLI11 validators) whose stock messages say too
+// little: CLI::NonNegativeNumber prints its range as 0 to 1.8e308.
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+namespace pe {
+
+// A seed: a whole number >= 0. A negative one is refused rather than wrapped to 2^64 - n.
+inline CLI::Validator SeedCheck() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+          return "a seed must be a whole number >= 0, got '" + text + "'";
+        }
+        return "";
+      },
+      "SEED>=0");
+}
+
+}  // namespace pe
