@@ -1,5 +1,8 @@
 #include "simulator/link.hpp"
 
+#include <signal.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +17,8 @@ bool Link::Chance(double p) {
 }
 
 void Link::SendFrame(int robot, const pe::sensor_frame_t& frame, bool resend) {
+  if (faults_.crash_at_tick >= 0 && frame.tick >= faults_.crash_at_tick)
+    ::kill(::getpid(), SIGKILL);
   ++counters_.frames_sent;
   if (resend) ++counters_.frames_resent;
   if (Chance(faults_.drop_frames_p)) return;  // "lost" on the way out

@@ -18,6 +18,9 @@ struct FaultOptions {
   double drop_frames_p = 0.0;
   double drop_commands_p = 0.0;
   double duplicate_frames_p = 0.0;
+  // The simulator kills itself (SIGKILL: no result line, no clean-up) on sending this tick's
+  // first frame; -1 never. For tests of whoever runs pe_sim.
+  std::int64_t crash_at_tick = -1;
 };
 
 class Link {

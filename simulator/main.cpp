@@ -192,6 +192,9 @@ int main(int argc, char** argv) {
   app.add_option("--test-duplicate-frames", opt.faults.duplicate_frames_p,
                  "TEST OPTION: send this share of sensor frames twice")
       ->check(CLI::Range(0.0, 1.0));
+  app.add_option("--test-crash-at-tick", opt.faults.crash_at_tick,
+                 "TEST OPTION: die by SIGKILL, printing nothing, on reaching this tick")
+      ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   app.add_option("--truth-out", opt.truth_out,
                  "also write the ground-truth paths to this CSV file (tick,t_s,<ID>_x_m,...)");
   app.add_flag("--quiet", opt.quiet, "no start-up line on stderr");

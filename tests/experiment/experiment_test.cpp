@@ -157,6 +157,32 @@ TEST(Experiment, SmallExperimentEndToEnd) {
   }
 }
 
+// A simulator that dies without a result (pe_sim's crash hook) costs its episode, not the run:
+// the episode is recorded as failed with the reason, its output is kept under failed/, the
+// tables are still written, and the exit code says that something failed.
+TEST(Experiment, ACrashedSimulatorIsRecordedAndItsOutputKept) {
+  const std::string out = TempDir() + "/crash";
+  const RunResult r =
+      pe::test::Run({BinPath("pe_experiment"), kExperiment, "--episodes", "1", "-j", "2", "--out",
+                     out, "--sim-arg=--test-crash-at-tick", "--sim-arg=100"},
+                    300s);
+  ASSERT_NE(r.exit_code, -999) << "hung";
+  EXPECT_EQ(r.exit_code, 1) << r.err;
+  EXPECT_NE(r.err.find("2 of 2 episodes failed"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("terminate called"), std::string::npos) << r.err;
+  const auto rows = ReadCsv(out + "/episodes.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  for (const Row& row : rows) {
+    EXPECT_EQ(row.at("outcome"), "failed");
+    EXPECT_NE(row.at("reason").find("pe_sim exited"), std::string::npos) << row.at("reason");
+    const std::string kept = out + "/failed/" + row.at("scenario") + "_" + row.at("seed");
+    EXPECT_TRUE(fs::exists(kept + "/sim.err")) << kept;
+    EXPECT_TRUE(fs::exists(kept + "/agent_P1.yaml")) << kept;
+  }
+  EXPECT_TRUE(fs::exists(out + "/table1.md"));
+  EXPECT_FALSE(fs::exists(out + "/episodes_work"));
+}
+
 TEST(ExperimentInput, BadFilesAndFlagsExitTwoNamingThem) {
   const RunResult missing = pe::test::Run({BinPath("pe_experiment"), "/nonexistent/e.yaml"}, 30s);
   EXPECT_EQ(missing.exit_code, 2);

@@ -147,8 +147,9 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
     result.finished = result.failure.empty();
     result.outcome = result.sim["outcome"].get<std::string>();
   } else if (result.failure.empty()) {
+    const std::string err = Tail(ReadTextFile(dir + "/sim.err"));
     result.failure = "pe_sim exited with code " + std::to_string(sim_code.value_or(-1)) +
-                     " without a result: " + Tail(ReadTextFile(dir + "/sim.err"));
+                     " without a result" + (err.empty() ? "" : ": " + err);
   }
   // A failed episode keeps its folder (process output) for the user to read.
   if (result.finished && !request.keep_work_dir && request.work_dir.empty()) {

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -38,14 +39,22 @@ struct Job {
   std::int64_t seed = 0;
 };
 
+// Where episodes run and what every one of them gets.
+struct Setup {
+  std::string work_root;    // one folder per running episode
+  std::string failed_root;  // failed episodes' folders end here
+  std::vector<std::string> sim_args;
+};
+
 EpisodeRecord PlayEpisode(const pe::experiment::ExperimentConfig& config, const Job& job,
-                          const pe::Scenario& scenario, const std::string& work_root) {
+                          const pe::Scenario& scenario, const Setup& setup) {
   const auto& entry = config.scenarios[job.scenario_index];
   pe::launch::EpisodeRequest request;
   request.scenario_path = entry.file;
   request.seed = job.seed;
   request.agent_overrides = config.AgentOverrides();
-  request.work_dir = work_root + "/" + entry.name + "_" + std::to_string(job.seed);
+  request.work_dir = setup.work_root + "/" + entry.name + "_" + std::to_string(job.seed);
+  request.sim_args = setup.sim_args;
   request.record = true;
   request.stop = &g_stop;
   const pe::launch::EpisodeResult r = pe::launch::RunEpisode(request);
@@ -56,10 +65,13 @@ EpisodeRecord PlayEpisode(const pe::experiment::ExperimentConfig& config, const 
   rec.seed = job.seed;
   rec.wall_time_s = r.wall_time_s;
   rec.outcome = r.finished ? r.outcome : "failed";
-  rec.reason = r.finished ? r.sim.value("reason", "") : r.failure;
-  rec.sim_time_s = r.sim.value("sim_time_s", 0.0);
-  rec.evader_goal_distance_in = r.sim.value("evader_goal_distance_in", 0.0);
-  rec.pursuer_evader_distance_in = r.sim.value("pursuer_evader_distance_in", 0.0);
+  // A simulator that died printed nothing: its result is not an object, and json::value() on it
+  // would throw inside the worker thread and end the whole run.
+  const nlohmann::json sim = r.sim.is_object() ? r.sim : nlohmann::json::object();
+  rec.reason = r.finished ? sim.value("reason", "") : r.failure;
+  rec.sim_time_s = sim.value("sim_time_s", 0.0);
+  rec.evader_goal_distance_in = sim.value("evader_goal_distance_in", 0.0);
+  rec.pursuer_evader_distance_in = sim.value("pursuer_evader_distance_in", 0.0);
   const std::string& pid = scenario.robots[scenario.pursuer_index()].id;
   const std::string& eid = scenario.robots[scenario.first_evader_index()].id;
   pe::experiment::ReadTruthCsv(request.work_dir + "/truth.csv", pid, eid, rec);
@@ -68,7 +80,18 @@ EpisodeRecord PlayEpisode(const pe::experiment::ExperimentConfig& config, const 
   pe::experiment::ComputeMotion(scenario.robots[scenario.pursuer_index()].max_wheel_speed_mps,
                                 scenario.robots[scenario.first_evader_index()].max_wheel_speed_mps,
                                 rec);
-  if (r.finished) fs::remove_all(request.work_dir);  // a failed episode keeps its output
+  if (r.finished) {
+    fs::remove_all(request.work_dir);
+  } else {
+    // A failed episode keeps its output (configs, process output, what was recorded) where the
+    // user finds it: <out>/failed/<scenario>_<seed>/.
+    const fs::path kept = fs::path(setup.failed_root) / fs::path(request.work_dir).filename();
+    std::error_code ec;
+    fs::create_directories(setup.failed_root, ec);
+    fs::remove_all(kept, ec);
+    fs::rename(request.work_dir, kept, ec);
+    rec.reason += " (output kept in " + (ec ? request.work_dir : kept.string()) + ")";
+  }
   return rec;
 }
 
@@ -107,6 +130,11 @@ int main(int argc, char** argv) {
   app.add_flag("--no-prediction", no_prediction, "Ablation: the pursuer does not predict");
   app.add_flag("--no-smart-seeding", no_smart_seeding, "Ablation: no seeding at the last sighting");
   app.add_flag("--no-flee", no_flee, "Ablation: the evader never flees");
+  std::vector<std::string> sim_args;
+  app.add_option("--sim-arg", sim_args,
+                 "Extra pe_sim flag for every episode, e.g. --sim-arg=--test-crash-at-tick "
+                 "--sim-arg=100 (repeatable)")
+      ->allow_extra_args(false);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -136,7 +164,10 @@ int main(int argc, char** argv) {
       pe::CheckScenarioOnMap(scenarios.back(), maps.back().grid);
     }
     fs::create_directories(out_dir);
-    const std::string work_root = out_dir + "/episodes_work";
+    const Setup setup{out_dir + "/episodes_work", out_dir + "/failed", sim_args};
+    const std::string& work_root = setup.work_root;
+    const std::string& failed_root = setup.failed_root;
+    fs::remove_all(failed_root);  // a previous run's
     fs::create_directories(work_root);
 
     std::vector<Job> queue;
@@ -152,7 +183,7 @@ int main(int argc, char** argv) {
     pe::experiment::ParallelFor(
         queue.size(), jobs,
         [&](std::size_t k) {
-          records[k] = PlayEpisode(config, queue[k], scenarios[queue[k].scenario_index], work_root);
+          records[k] = PlayEpisode(config, queue[k], scenarios[queue[k].scenario_index], setup);
           std::lock_guard<std::mutex> lock(progress_mutex);
           ++done;
           evader_wins += records[k].outcome == "evader_won";
@@ -174,7 +205,7 @@ int main(int argc, char** argv) {
       std::cerr << "pe_experiment: interrupted after " << done << " episodes; nothing written\n";
       return 130;
     }
-    fs::remove_all(work_root);  // only failed episodes left anything; they are in episodes.csv
+    fs::remove_all(work_root);  // failed episodes' folders were moved to failed_root
     pe::experiment::WriteEpisodesCsv(records, out_dir + "/episodes.csv");
     const std::string md = pe::experiment::WriteTable1(config, records, out_dir, wall_s);
     for (std::size_t s = 0; s < config.scenarios.size(); ++s) {
@@ -186,6 +217,15 @@ int main(int argc, char** argv) {
               << "/ (table1.md/.csv/.json, episodes.csv, fig5_paths_*"
               << ".png, fig6_behaviours.png) in " << wall_s << " s of wall time with -j " << jobs
               << ".\n";
+    const auto failed = std::count_if(records.begin(), records.end(),
+                                      [](const EpisodeRecord& r) { return r.outcome == "failed"; });
+    if (failed > 0) {
+      std::cerr << "pe_experiment: " << failed << " of " << records.size()
+                << " episodes failed (outcome 'failed' in episodes.csv, with the reason); their "
+                   "output is in "
+                << failed_root << "/\n";
+      return 1;
+    }
     return 0;
   } catch (const pe::InputError& e) {
     std::cerr << "pe_experiment: " << e.what() << "\n";
