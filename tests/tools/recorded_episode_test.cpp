@@ -221,6 +221,15 @@ TEST_F(RecordedEpisode, CheckFailsOnALogWithAlteredMotorCommands) {
       << r.out;
 }
 
+// Without a display, --window is bad input (exit 2 and what to use instead), not an abort in Qt.
+TEST_F(RecordedEpisode, WindowWithoutADisplayExitsTwoNamingTheAlternatives) {
+  const RunResult r = pe::test::Run({"/usr/bin/env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY",
+                                     BinPath("pe_view"), "--log", rec_->log_path, "--window"});
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("--window needs a display"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("--png"), std::string::npos) << r.err;
+}
+
 TEST_F(RecordedEpisode, PngHasTheRobotsColoursAtTheirLoggedPoses) {
   const std::string png = rec_->dir + "/at3.png";
   const RunResult r =

@@ -11,6 +11,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <memory>
 #include <opencv2/highgui.hpp>
@@ -261,6 +262,16 @@ int main(int argc, char** argv) {
   if (*url_opt || opt.log_path.empty()) opt.lcm_url = lcm_url;
   if (!opt.window && opt.png_path.empty() && opt.video_path.empty()) {
     std::cerr << "pe_view: choose an output: --window, --png FILE or --video FILE\n";
+    return pe::kExitBadInput;
+  }
+  const auto set = [](const char* name) {
+    const char* v = std::getenv(name);
+    return v != nullptr && *v != '\0';
+  };
+  if (opt.window && !set("DISPLAY") && !set("WAYLAND_DISPLAY")) {
+    // Checked here: without a display, OpenCV's Qt back end aborts the process.
+    std::cerr << "pe_view: --window needs a display, and neither DISPLAY nor WAYLAND_DISPLAY is "
+                 "set; write a picture (--png FILE --at S) or a video (--video FILE) instead\n";
     return pe::kExitBadInput;
   }
   signal(SIGINT, OnSignal);
