@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian 12 machine and builds the project: installs the Debian packages the build
 # needs, makes sure LCM's multicast has a route, configures and builds into build/.
-# Usage: tools/setup.sh [--sanitize | --fuzz]   (as root, or with sudo available)
+# Usage: tools/setup.sh [--sanitize | --fuzz | --java]   (as root, or with sudo available)
 #   --sanitize: the `asan` preset (clang, ASan + UBSan) into build-asan/: the unit and process
 #               test programs and the libFuzzer programs (build-asan/fuzz/)
 #   --fuzz:     the same configuration, the libFuzzer programs and their replay test only
+#   --java:     also installs liblcm-java and a JDK and builds build/lcmtypes_java/pe_lcmtypes.jar,
+#               so that lcm-spy decodes the project's channels
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -16,6 +18,7 @@ PACKAGES=(build-essential cmake pkg-config git
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev
   libopencv-videoio-dev libpng-dev libjpeg-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev iproute2
   clang libclang-rt-14-dev)
+if [ "${1:-}" = "--java" ]; then PACKAGES+=(liblcm-java default-jdk-headless); fi
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
@@ -39,5 +42,8 @@ case "${1:-}" in
   "") cmake --preset release >/dev/null && cmake --build build -j "$(nproc)" ;;
   --sanitize) cmake --preset asan >/dev/null && cmake --build --preset asan -j "$(nproc)" ;;
   --fuzz) cmake --preset asan >/dev/null && cmake --build --preset fuzz -j "$(nproc)" ;;
-  *) echo "usage: tools/setup.sh [--sanitize | --fuzz]" >&2; exit 2 ;;
+  --java)
+    cmake --preset release -DPE_LCM_JAVA=ON >/dev/null && cmake --build build -j "$(nproc)"
+    echo "setup: CLASSPATH=build/lcmtypes_java/pe_lcmtypes.jar lcm-spy --lcm-url URL" ;;
+  *) echo "usage: tools/setup.sh [--sanitize | --fuzz | --java]" >&2; exit 2 ;;
 esac

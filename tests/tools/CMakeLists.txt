@@ -17,3 +17,7 @@ pe_add_gtest(test_bench_chase bench_chase_test.cpp
   LIBS pe_test_support nlohmann_json::nlohmann_json
   LABELS integration TIMEOUT 600)
 add_dependencies(test_bench_chase pe_bench_chase pe_sim pe_agent)
+
+# cmake -DPE_LCM_JAVA=ON without what it needs: a named warning and a usable build folder.
+pe_add_gtest(test_build_options java_option_test.cpp LIBS pe_test_support LABELS integration)
+target_compile_definitions(test_build_options PRIVATE PE_CMAKE_COMMAND="${CMAKE_COMMAND}")
