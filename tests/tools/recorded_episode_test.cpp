@@ -107,6 +107,16 @@ TEST_F(RecordedEpisode, SummaryEqualsTheLiveRunLine) {
                           "pursuer_evader_distance_in", "seed", "ticks", "reason"}) {
     EXPECT_EQ(j[key], rec_->live[key]) << key << ": log " << j << " live " << rec_->live;
   }
+  // Every event of the file is counted, the sensor frames it does not decode included.
+  std::int64_t events = 0, sensors = 0;
+  lcm::LogFile file(rec_->log_path, "r");
+  while (const lcm::LogEvent* ev = file.readNextEvent()) {
+    ++events;
+    sensors += ev->channel.rfind("SENSORS_", 0) == 0;
+  }
+  ASSERT_GT(sensors, 0);
+  EXPECT_EQ(j["log"]["events"].get<std::int64_t>(), events) << j["log"];
+  EXPECT_EQ(j["log"]["skipped"].get<std::int64_t>(), sensors) << j["log"];
   // Time per behaviour of both agents, summing to about the episode's length.
   ASSERT_TRUE(j["mode_time_s"].contains("P1") && j["mode_time_s"].contains("E1")) << j;
   for (const char* id : {"P1", "E1"}) {

@@ -177,7 +177,10 @@ EpisodeLog ReadEpisodeLog(const std::string& path, bool with_sensors) {
   log.LockNonce(*nonce);
   lcm::LogFile file(path, "r");
   while (const lcm::LogEvent* ev = file.readNextEvent()) {
-    if (!with_sensors && ev->channel.rfind("SENSORS_", 0) == 0) continue;
+    if (!with_sensors && ev->channel.rfind("SENSORS_", 0) == 0) {
+      log.Skip();
+      continue;
+    }
     log.Add(ev->channel, ev->data, ev->datalen);
   }
   log.SortByTime();

@@ -42,6 +42,7 @@ struct LogCounts {
   std::int64_t undecodable = 0;     // a project channel whose payload did not decode
   std::int64_t foreign = 0;         // another episode's nonce
   std::int64_t other_channels = 0;  // channels that are not the project's
+  std::int64_t skipped = 0;         // read past without decoding (sensor frames, when not wanted)
 };
 
 class EpisodeLog {
@@ -55,6 +56,11 @@ class EpisodeLog {
   // `follow_new_episode` (a live viewer): then everything so far is dropped and the new episode
   // is followed.
   void Add(const std::string& channel, const void* data, int len, bool follow_new_episode = false);
+  // An event read past without decoding: counted, not kept.
+  void Skip() {
+    ++counts_.events;
+    ++counts_.skipped;
+  }
   // Orders every per-channel list by utime (stable): a log holds them in arrival order.
   void SortByTime();
 

@@ -59,7 +59,8 @@ nlohmann::json Summarize(const EpisodeLog& log) {
               {"used", c.used},
               {"undecodable", c.undecodable},
               {"foreign", c.foreign},
-              {"other_channels", c.other_channels}};
+              {"other_channels", c.other_channels},
+              {"skipped", c.skipped}};
   return j;
 }
 
