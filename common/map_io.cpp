@@ -182,9 +182,11 @@ MapData LoadMap(const std::string& yaml_path) {
     throw InputError(y.Where("image") + ": picture '" + map.image_path + "' not found");
   }
   std::string why;
-  if (!ReadPictureBgr(map.image_path, &map.picture_bgr, &why)) {
+  PictureInfo picture_info;
+  if (!ReadPictureBgr(map.image_path, &map.picture_bgr, &why, &picture_info)) {
     throw InputError(y.Where("image") + ": cannot decode picture '" + map.image_path + "': " + why);
   }
+  map.transparent_pixels = picture_info.transparent_pixels;
   map.image_sha256 = Sha256OfFile(map.image_path);
   map.grid = ClassifyPicture(map.picture_bgr, resolution_m, Vec2(origin[0], origin[1]),
                              map.obstacle_colours, occupied_thresh, negate);

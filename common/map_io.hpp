@@ -37,6 +37,9 @@ struct MapData {
   std::string image_sha256;     // lower-case hex SHA-256 of the picture file's bytes
   double origin_yaw_rad = 0.0;  // read for completeness; the simulator requires 0
   std::vector<ColourRange> obstacle_colours;  // empty: the grey-threshold rule was used
+  // Pixels the picture marks (partly) transparent; their stored colour is what counts, as in
+  // cv::imread, which may not be what the picture looks like over a background.
+  long long transparent_pixels = 0;
 };
 
 // Loads and classifies a map. Throws InputError naming the file and field on any problem

@@ -27,45 +27,103 @@ bool TooLarge(long long width, long long height, std::string* why) {
   return true;
 }
 
-bool DecodePng(const Bytes& bytes, cv::Mat* out, std::string* why) {
-  png_image image{};
-  image.version = PNG_IMAGE_VERSION;
-  if (!png_image_begin_read_from_memory(&image, bytes.data(), bytes.size())) {
-    *why = std::string("bad PNG: ") + image.message;
+// libpng's low-level API, with the transforms cv::imread(IMREAD_COLOR) asks for, so that the
+// colours are the stored ones: no gamma correction (the simplified API applied the file's gAMA or
+// sRGB chunk, which turned grey-85 walls into free space), 16 bits cut to their high byte,
+// palette and low-bit grey expanded. Alpha is read, to count transparent pixels, and dropped, not
+// composited (the simplified API premultiplied 16-bit pictures, turning a transparent white
+// background black).
+struct PngInput {
+  const Bytes* bytes;
+  std::size_t at;
+};
+
+struct PngError {
+  std::jmp_buf jump;
+  char message[200];
+};
+
+void OnPngError(png_structp png, png_const_charp message) {
+  PngError* e = static_cast<PngError*>(png_get_error_ptr(png));
+  std::snprintf(e->message, sizeof e->message, "%s", message);
+  std::longjmp(e->jump, 1);
+}
+
+void IgnorePngWarning(png_structp /*png*/, png_const_charp /*message*/) {}
+
+void ReadPngBytes(png_structp png, png_bytep data, png_size_t length) {
+  PngInput* in = static_cast<PngInput*>(png_get_io_ptr(png));
+  if (in->bytes->size() - in->at < length) png_error(png, "file is truncated");
+  std::copy_n(in->bytes->data() + in->at, length, data);
+  in->at += length;
+}
+
+// Only plain C objects and pointers set before the setjmp live across it, so the longjmp skips
+// no destructor. `bgra` is allocated by the caller once the size is known (through `size`).
+bool DecodePngInto(const Bytes& bytes, cv::Mat* bgra, std::string* why) {
+  PngError err{};
+  PngInput in{&bytes, 0};
+  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, OnPngError,
+                                           IgnorePngWarning);
+  if (png == nullptr) {
+    *why = "cannot start the PNG decoder";
     return false;
   }
-  if (TooLarge(image.width, image.height, why)) {
-    png_image_free(&image);
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(err.jump)) {
+    *why = std::string("bad PNG: ") + err.message;
+    png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
-  // Read with alpha and drop it ourselves: cv::imread ignores alpha rather than compositing.
-  // 16-bit files are read as they are (the simplified API calls them linear and would
-  // gamma-encode them otherwise) and keep their high byte, as cv::imread does.
-  const bool deep = (image.format & PNG_FORMAT_FLAG_LINEAR) != 0;
-  image.format = deep ? PNG_FORMAT_LINEAR_RGB_ALPHA : PNG_FORMAT_BGRA;
-  cv::Mat raw(static_cast<int>(image.height), static_cast<int>(image.width),
-              deep ? CV_16UC4 : CV_8UC4);
-  // The row stride is counted in components, not bytes.
-  const auto stride = static_cast<png_int_32>(raw.step[0] / raw.elemSize1());
-  if (!png_image_finish_read(&image, nullptr, raw.data, stride, nullptr)) {
-    *why = std::string("bad PNG: ") + image.message;
-    png_image_free(&image);
+  png_set_read_fn(png, &in, ReadPngBytes);
+  png_read_info(png, info);
+  const png_uint_32 width = png_get_image_width(png, info);
+  const png_uint_32 height = png_get_image_height(png, info);
+  if (TooLarge(width, height, why)) {
+    png_destroy_read_struct(&png, &info, nullptr);
     return false;
   }
-  cv::Mat bgr(raw.rows, raw.cols, CV_8UC3);
-  if (deep) {
-    for (int y = 0; y < raw.rows; ++y) {
-      for (int x = 0; x < raw.cols; ++x) {
-        const cv::Vec4w& rgba = raw.at<cv::Vec4w>(y, x);
-        bgr.at<cv::Vec3b>(y, x) = cv::Vec3b(static_cast<unsigned char>(rgba[2] >> 8),
-                                            static_cast<unsigned char>(rgba[1] >> 8),
-                                            static_cast<unsigned char>(rgba[0] >> 8));
-      }
+  const int colour_type = png_get_color_type(png, info);
+  if (png_get_bit_depth(png, info) == 16) png_set_strip_16(png);
+  if (colour_type == PNG_COLOR_TYPE_PALETTE) png_set_palette_to_rgb(png);
+  if ((colour_type & PNG_COLOR_MASK_COLOR) == 0) {
+    png_set_expand_gray_1_2_4_to_8(png);
+    png_set_gray_to_rgb(png);
+  }
+  if (png_get_valid(png, info, PNG_INFO_tRNS)) png_set_tRNS_to_alpha(png);
+  png_set_bgr(png);
+  png_set_filler(png, 0xff, PNG_FILLER_AFTER);  // no-op when alpha is already there
+  const int passes = png_set_interlace_handling(png);
+  png_read_update_info(png, info);
+  if (png_get_rowbytes(png, info) != static_cast<png_size_t>(width) * 4) {
+    *why = "bad PNG: unexpected row size after expansion";
+    png_destroy_read_struct(&png, &info, nullptr);
+    return false;
+  }
+  bgra->create(static_cast<int>(height), static_cast<int>(width), CV_8UC4);
+  // Row by row (every pass of an interlaced picture goes over all rows).
+  for (int pass = 0; pass < passes; ++pass) {
+    for (png_uint_32 y = 0; y < height; ++y) png_read_row(png, bgra->ptr<png_byte>(y), nullptr);
+  }
+  png_read_end(png, nullptr);
+  png_destroy_read_struct(&png, &info, nullptr);
+  return true;
+}
+
+bool DecodePng(const Bytes& bytes, cv::Mat* out, PictureInfo* info, std::string* why) {
+  cv::Mat bgra;
+  if (!DecodePngInto(bytes, &bgra, why)) return false;
+  cv::Mat bgr(bgra.rows, bgra.cols, CV_8UC3);
+  long long transparent = 0;
+  for (int y = 0; y < bgra.rows; ++y) {
+    const cv::Vec4b* from = bgra.ptr<cv::Vec4b>(y);
+    cv::Vec3b* to = bgr.ptr<cv::Vec3b>(y);
+    for (int x = 0; x < bgra.cols; ++x) {
+      to[x] = cv::Vec3b(from[x][0], from[x][1], from[x][2]);
+      transparent += from[x][3] != 0xff;
     }
-  } else {
-    const int from_to[] = {0, 0, 1, 1, 2, 2};
-    cv::mixChannels(&raw, 1, &bgr, 1, from_to, 3);
   }
+  if (info != nullptr) info->transparent_pixels = transparent;
   *out = bgr;
   return true;
 }
@@ -201,7 +259,9 @@ bool DecodePnm(const Bytes& bytes, cv::Mat* out, std::string* why) {
 
 }  // namespace
 
-bool ReadPictureBgr(const std::string& path, cv::Mat* picture_bgr, std::string* why) {
+bool ReadPictureBgr(const std::string& path, cv::Mat* picture_bgr, std::string* why,
+                    PictureInfo* info) {
+  if (info != nullptr) *info = PictureInfo{};
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     *why = "cannot open the file";
@@ -212,7 +272,7 @@ bool ReadPictureBgr(const std::string& path, cv::Mat* picture_bgr, std::string* 
     return bytes.size() >= magic.size() && std::equal(magic.begin(), magic.end(), bytes.begin());
   };
   if (starts_with({0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'})) {
-    return DecodePng(bytes, picture_bgr, why);
+    return DecodePng(bytes, picture_bgr, info, why);
   }
   if (starts_with({0xff, 0xd8, 0xff})) return DecodeJpeg(bytes, picture_bgr, why);
   if (starts_with({'P', '5'}) || starts_with({'P', '6'})) {

@@ -10,10 +10,17 @@
 
 namespace pe {
 
-// Decodes a picture file into an 8-bit, 3-channel BGR matrix (row 0 at the top), as
-// cv::imread(path, cv::IMREAD_COLOR) would: grey pictures are expanded, alpha is dropped,
-// 16-bit samples are scaled to 8 bits. Returns false and sets *why (the reason, without the file
+// What a decoded picture held beyond its colours.
+struct PictureInfo {
+  long long transparent_pixels = 0;  // alpha below opaque (PNG alpha or tRNS); their colour counts
+};
+
+// Decodes a picture file into an 8-bit, 3-channel BGR matrix (row 0 at the top), pixel for pixel
+// as cv::imread(path, cv::IMREAD_COLOR) does: the stored colours, with no gamma correction (gAMA,
+// sRGB, iCCP and cHRM are ignored), grey and palette expanded, 16-bit samples cut to their high
+// byte, alpha dropped (not composited). Returns false and sets *why (the reason, without the file
 // name) when the file cannot be read or decoded or its format is not one of the above.
-bool ReadPictureBgr(const std::string& path, cv::Mat* picture_bgr, std::string* why);
+bool ReadPictureBgr(const std::string& path, cv::Mat* picture_bgr, std::string* why,
+                    PictureInfo* info = nullptr);
 
 }  // namespace pe

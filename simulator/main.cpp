@@ -83,6 +83,11 @@ int Run(const Options& opt, int stop_fd) {
   pe::Scenario scenario = pe::LoadScenario(opt.scenario);
   const pe::MapData map = pe::LoadMap(scenario.map_path);
   pe::CheckScenarioOnMap(scenario, map.grid);
+  if (map.transparent_pixels > 0) {
+    std::cerr << "pe_sim: warning: picture " << map.image_path << " has " << map.transparent_pixels
+              << " transparent pixels; their stored colour decides free or obstacle (alpha is "
+                 "ignored), which may not be what the picture shows over a background\n";
+  }
   if (opt.seed) scenario.seed = *opt.seed;
   const std::int64_t nonce = opt.nonce ? *opt.nonce : RandomNonce();
 

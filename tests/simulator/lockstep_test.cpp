@@ -11,6 +11,8 @@
 #include <lcm/lcm-cpp.hpp>
 #include <map>
 #include <mutex>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <pe/episode_status_t.hpp>
 #include <pe/motor_command_t.hpp>
 #include <pe/sensor_frame_t.hpp>
@@ -242,6 +244,36 @@ TEST(Lockstep, EpisodeAdvancesAndTruthIsIdenticalWithLossesAndDuplicates) {
     ++compared;
   }
   EXPECT_GE(compared, 140);
+}
+
+// A map picture with transparent pixels loads (their stored colour counts, as in cv::imread), and
+// pe_sim says so, naming the picture.
+TEST(Lockstep, APictureWithTransparentPixelsIsNamedInAWarning) {
+  const std::string dir = pe::test::TempDir();
+  cv::Mat bgra;
+  cv::cvtColor(cv::imread(pe::test::SourcePath("maps/open.png"), cv::IMREAD_COLOR), bgra,
+               cv::COLOR_BGR2BGRA);
+  for (int y = 0; y < bgra.rows; ++y) {
+    for (int x = 0; x < bgra.cols; ++x) {
+      cv::Vec4b& p = bgra.at<cv::Vec4b>(y, x);
+      if (p[0] == 255 && p[1] == 255 && p[2] == 255) p[3] = 0;  // a transparent background
+    }
+  }
+  ASSERT_TRUE(cv::imwrite(dir + "/clear.png", bgra));
+  std::ofstream(dir + "/clear.yaml")
+      << "image: clear.png\nresolution: 0.0254\norigin: [0.0, 0.0, 0.0]\n"
+         "obstacle_colours:\n  - {min_rgb: [0, 0, 0], max_rgb: [100, 100, 100]}\n";
+  std::ifstream in(Scenario(1.0));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string scenario = text.str();
+  scenario.replace(scenario.find(pe::test::SourcePath("maps/open.yaml")),
+                   pe::test::SourcePath("maps/open.yaml").size(), dir + "/clear.yaml");
+  std::ofstream(dir + "/clear_scenario.yaml") << scenario;
+  const Episode ep = RunLockstep(dir + "/clear_scenario.yaml", {});
+  EXPECT_EQ(ep.exit_code, 0) << ep.err;
+  EXPECT_NE(ep.err.find("warning: picture " + dir + "/clear.png has"), std::string::npos) << ep.err;
+  EXPECT_NE(ep.err.find("transparent pixels"), std::string::npos) << ep.err;
 }
 
 TEST(Lockstep, SilentRobotAbortsTheEpisodeNamingIt) {

@@ -70,12 +70,21 @@ TEST(PictureIo, LosslessFormatsDecodeExactlyAsOpenCvDoes) {
   }
 }
 
-TEST(PictureIo, JpegDecodesAsOpenCvDoesWithinRounding) {
+// Exact with the system libjpeg, the one OpenCV uses: colour and grey, baseline and progressive,
+// several qualities (several quantisation tables).
+TEST(PictureIo, JpegDecodesExactlyAsOpenCvDoes) {
   const std::string dir = test::TempDir();
   for (const int type : {CV_8UC3, CV_8UC1}) {
-    const std::string path = dir + (type == CV_8UC1 ? "/grey.jpg" : "/colour.jpg");
-    ASSERT_TRUE(cv::imwrite(path, NoisyPicture(type, 3), {cv::IMWRITE_JPEG_QUALITY, 80}));
-    EXPECT_LE(MaxDifference(Decode(path), cv::imread(path, cv::IMREAD_COLOR)), 2.0) << path;
+    for (const int quality : {50, 80, 95}) {
+      for (const int progressive : {0, 1}) {
+        const std::string path = dir + "/" + std::to_string(type) + "_" + std::to_string(quality) +
+                                 "_" + std::to_string(progressive) + ".jpg";
+        ASSERT_TRUE(cv::imwrite(
+            path, NoisyPicture(type, 3),
+            {cv::IMWRITE_JPEG_QUALITY, quality, cv::IMWRITE_JPEG_PROGRESSIVE, progressive}));
+        EXPECT_EQ(MaxDifference(Decode(path), cv::imread(path, cv::IMREAD_COLOR)), 0.0) << path;
+      }
+    }
   }
 }
 
