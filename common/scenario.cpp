@@ -1,12 +1,14 @@
 #include "common/scenario.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
 
+#include "common/distance_transform.hpp"
 #include "common/input_error.hpp"
 #include "common/yaml_fields.hpp"
 
@@ -88,6 +90,54 @@ RobotSpec ReadRobot(const YamlView& r, std::set<std::string>& ids) {
   spec.shape.base_m = r.Double("base_m", 0.01, 10.0, 12.0 * kMetresPerInch);
   spec.max_wheel_speed_mps = r.Double("max_wheel_speed_mps", 0.001, 100.0, 30.0 * kMetresPerInch);
   return spec;
+}
+
+// The radius of the largest disc inside the triangle: a necessary clearance, since every pose of
+// the robot holds that disc, so a way too narrow for it is closed to the robot.
+double InscribedRadiusM(const TriangleShape& shape) {
+  const double side = std::hypot(shape.length_m, 0.5 * shape.base_m);
+  return shape.base_m * shape.length_m / (shape.base_m + 2.0 * side);
+}
+
+// Whether a robot of this shape could get from `from` to within `radius_m` of `goal`: a flood
+// fill over cells whose centre clearance could hold the inscribed disc somewhere in the cell.
+// Necessary, not sufficient, so it refuses only goals that are walled off for this robot.
+bool GoalMayBeReachable(const OccupancyGrid& grid, const TriangleShape& shape, const Vec2& from,
+                        const Vec2& goal, double radius_m) {
+  const int w = grid.width();
+  const int h = grid.height();
+  std::vector<std::uint8_t> site(static_cast<std::size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) site[grid.Index(x, y)] = grid.IsOccupied(x, y) ? 1 : 0;
+  }
+  const std::vector<float> clearance_cells = DistanceToSites(site, w, h);
+  // A cell's centre lies (d - 1/2) cells from the nearest obstacle's edge, and the disc's centre
+  // may be anywhere in the cell (up to half a diagonal from its centre).
+  const double need_cells = InscribedRadiusM(shape) / grid.resolution_m() + 0.5 - M_SQRT1_2;
+  const auto open = [&](int x, int y) {
+    return grid.InBounds(x, y) && clearance_cells[grid.Index(x, y)] >= need_cells;
+  };
+  const CellIndex start = grid.WorldToCell(from);
+  if (!open(start.x, start.y)) return true;  // the start check speaks for a blocked start
+  std::vector<std::uint8_t> seen(site.size(), 0);
+  std::vector<CellIndex> stack = {start};
+  seen[grid.Index(start.x, start.y)] = 1;
+  const double reach_m = radius_m + grid.resolution_m();
+  while (!stack.empty()) {
+    const CellIndex c = stack.back();
+    stack.pop_back();
+    if ((grid.CellCenter(c) - goal).norm() <= reach_m) return true;
+    const int dx[4] = {1, -1, 0, 0};
+    const int dy[4] = {0, 0, 1, -1};
+    for (int k = 0; k < 4; ++k) {
+      const int x = c.x + dx[k];
+      const int y = c.y + dy[k];
+      if (!open(x, y) || seen[grid.Index(x, y)]) continue;
+      seen[grid.Index(x, y)] = 1;
+      stack.push_back({x, y});
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -266,6 +316,20 @@ void CheckScenarioOnMap(const Scenario& s, const OccupancyGrid& grid) {
       }
     }
     footprints.push_back(tri);
+  }
+  std::ostringstream goal;
+  goal.precision(3);
+  goal << std::fixed << s.path << ": goal: (" << s.goal.position.x() << ", " << s.goal.position.y()
+       << ")";
+  const CellIndex g = grid.WorldToCell(s.goal.position);
+  if (grid.IsOccupied(g.x, g.y)) throw InputError(goal.str() + " is inside an obstacle");
+  if (s.intent != EvaderIntent::kGoal) return;
+  for (const RobotSpec& r : s.robots) {
+    if (r.role != Role::kEvader) continue;
+    if (!GoalMayBeReachable(grid, r.shape, r.start.position(), s.goal.position, s.goal.radius_m)) {
+      throw InputError(goal.str() + " cannot be reached by " + r.id +
+                       " from its start: every way there is narrower than its footprint");
+    }
   }
 }
 

@@ -182,6 +182,60 @@ TEST(Scenario, StartInsideAnObstacleIsNamed) {
             std::string::npos);
 }
 
+TEST(Scenario, GoalInsideAnObstacleIsRefusedWithItsPosition) {
+  const MapData map = LoadMap(test::SourcePath("maps/arena.yaml"));
+  Vec2 at = Vec2::Zero();
+  for (int y = 100; y < map.grid.height() - 100 && at.x() == 0.0; ++y) {
+    for (int x = 100; x < map.grid.width() - 100; ++x) {
+      if (map.grid.At(x, y) == Cell::kOccupied) {
+        at = map.grid.CellCenter(x, y);
+        break;
+      }
+    }
+  }
+  ASSERT_GT(at.x(), 0.0);
+  char goal[80];
+  std::snprintf(goal, sizeof goal, "x_m: %.4f, y_m: %.4f", at.x(), at.y());
+  const std::string e = ErrorOf(Replace(kGood, "x_m: 1.0, y_m: 14.0", goal));
+  char expected[120];
+  std::snprintf(expected, sizeof expected, "s.yaml: goal: (%.3f, %.3f) is inside an obstacle",
+                at.x(), at.y());
+  EXPECT_NE(e.find(expected), std::string::npos) << e;
+}
+
+// A goal walled off by a ring whose only gap is narrower than the evader: refused at load (the
+// episode would run to its time limit). A gap the robot fits through is accepted.
+TEST(Scenario, GoalTheEvadersFootprintCannotReachIsRefused) {
+  const std::string dir = test::TempDir();
+  const auto error_with_gap = [&](int gap_px) {
+    cv::Mat picture(200, 200, CV_8UC3, cv::Scalar::all(255));  // 0.05 m per pixel: 10 x 10 m
+    cv::rectangle(picture, cv::Rect(100, 20, 80, 80), cv::Scalar::all(0), 4);  // the ring
+    cv::rectangle(picture, cv::Rect(95, 60 - gap_px / 2, 10, gap_px), cv::Scalar::all(255),
+                  cv::FILLED);  // its gap, in the left wall
+    const std::string stem = dir + "/ring" + std::to_string(gap_px);
+    EXPECT_TRUE(cv::imwrite(stem + ".png", picture));
+    std::ofstream(stem + ".yaml") << "image: " << stem << ".png\nresolution: 0.05\n"
+                                  << "origin: [0.0, 0.0, 0.0]\n";
+    std::string text = Replace(kGood, "MAP", stem + ".yaml");
+    text = Replace(text, "x_m: 1.0, y_m: 14.0", "x_m: 7.0, y_m: 7.0");  // inside the ring
+    text = Replace(text, "start: {x_m: 14.24, y_m: 1.0}", "start: {x_m: 3.0, y_m: 3.0}");
+    std::ofstream(dir + "/s.yaml") << text;
+    try {
+      const Scenario s = LoadScenario(dir + "/s.yaml");
+      CheckScenarioOnMap(s, LoadMap(s.map_path).grid);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  // 10 cm: the robot (18 x 12 in) holds a disc 22 cm across whatever its heading.
+  const std::string narrow = error_with_gap(2);
+  EXPECT_NE(narrow.find("goal: (7.000, 7.000) cannot be reached by E1 from its start"),
+            std::string::npos)
+      << narrow;
+  EXPECT_EQ(error_with_gap(16), "(no error)");  // 80 cm
+}
+
 TEST(ShippedFiles, EveryMapAndScenarioLoads) {
   int maps = 0;
   for (const auto& e : std::filesystem::directory_iterator(test::SourcePath("maps"))) {
