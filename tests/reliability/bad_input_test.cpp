@@ -202,5 +202,19 @@ std::string RowName(const ::testing::TestParamInfo<Row>& info) {
 
 INSTANTIATE_TEST_SUITE_P(AllCommands, BadInput, ::testing::ValuesIn(Rows()), RowName);
 
+// pe_run makes a temporary folder for configurations and process output; bad input (exit 2) must
+// not leave it behind.
+TEST(BadInputCleanUp, PeRunLeavesNoTemporaryFolderOnExitTwo) {
+  const std::string tmp = TempDir() + "/tmp";
+  std::filesystem::create_directories(tmp);
+  for (const char* file : {"@typo.yaml", "@badfield.yaml", "@typomap_scenario.yaml"}) {
+    const RunResult r =
+        pe::test::Run({"/usr/bin/env", "TMPDIR=" + tmp, BinPath("pe_run"), Expand(file)}, 30s);
+    EXPECT_EQ(r.exit_code, 2) << file << ": " << r.err;
+    EXPECT_TRUE(std::filesystem::is_empty(tmp))
+        << file << " left " << std::filesystem::directory_iterator(tmp)->path();
+  }
+}
+
 }  // namespace
 }  // namespace pe::test

@@ -64,8 +64,19 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
   fs::create_directories(result.work_dir);
   result.lcm_url = request.lcm_url.empty() ? FreshLcmUrl() : request.lcm_url;
 
-  const WrittenConfigs configs = WriteAgentConfigs(request.scenario_path, request.seed,
-                                                   request.agent_overrides, result.work_dir);
+  const WrittenConfigs configs = [&] {
+    try {
+      return WriteAgentConfigs(request.scenario_path, request.seed, request.agent_overrides,
+                               result.work_dir);
+    } catch (...) {
+      // Bad input (exit 2) leaves no temporary folder behind.
+      if (request.work_dir.empty()) {
+        std::error_code ec;
+        fs::remove_all(result.work_dir, ec);
+      }
+      throw;
+    }
+  }();
   result.seed = configs.seed;
   const std::string& dir = result.work_dir;
 
