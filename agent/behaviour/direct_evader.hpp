@@ -23,7 +23,7 @@ enum class DirectEvaderMode { kGoToGoal = 0, kRunAway = 1, kRandomWalk = 2 };
 struct DirectEvaderSettings {
   double run_after_s = 3.0;                 // [0, 60] keeps running this long after a sighting
   double run_m = 240.0 * kMetresPerInch;    // (0, 100] how far ahead the away goal is set
-  double random_walk_s = 2.0;               // (0, 30] length of a random walk
+  double random_walk_s = 3.0;               // (0, 30] length of a random walk
   Vec2 world_min = Vec2::Zero();            // the map's bounds (the away goal stays inside,
   Vec2 world_max = Vec2(15.24, 15.24);      //   `margin_m` from the edges)
   double margin_m = 12.0 * kMetresPerInch;  // [0, 1] the robot's circumradius

@@ -45,7 +45,7 @@ struct EvaderSettings {
   // (the pursuer's keep_margin): without it the evader swung between two about equal points
   // behind and ahead of it, turning round each time.
   double keep_margin = 0.05;
-  double random_walk_s = 2.0;  // (0, 30] length of a random walk
+  double random_walk_s = 3.0;  // (0, 30] length of a random walk
   std::uint64_t seed = 1;      // RNG seed (seed placement)
   // Ablation switch (on in the paper). Off: the evader never flees; a threat sends it straight
   // to evade (go_to_goal -> evade, evade stays evade while the threat lasts).

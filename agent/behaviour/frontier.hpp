@@ -28,7 +28,7 @@ struct FrontierSettings {
   int min_region_cells = 8;  // [1, 10000] smaller frontier regions are ignored
   double rechoose_hz = 2.0;  // (0, 20]
   double arrive_radius_m = 12 * kMetresPerInch;  // (0, 2]
-  double random_walk_s = 2.0;                    // (0, 30] after the firmware reports stuck
+  double random_walk_s = 3.0;                    // (0, 30] after the firmware reports stuck
 };
 
 // Per cell (row-major): 1 for a known-free cell with an unknown 4-neighbour.

@@ -29,7 +29,7 @@ struct NaivePursuerSettings {
   double rechoose_hz = 2.0;                      // (0, 20] at most this many seed choices per s
   double arrive_radius_m = 12 * kMetresPerInch;  // (0, 2] a goal is reached within this
   double sight_lost_s = 0.25;                    // [0, 5] out of sight this long: sight is lost
-  double random_walk_s = 2.0;                    // (0, 30] length of a random walk
+  double random_walk_s = 3.0;                    // (0, 30] length of a random walk
   std::uint64_t seed = 1;                        // RNG seed (seed placement)
 };
 

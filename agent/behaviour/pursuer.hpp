@@ -35,7 +35,7 @@ struct PursuerSettings {
   double score_change = 0.1;              // (0, 1] relative score change that re-chooses the seed
   double keep_margin = 0.05;              // [0, 1] a new seed must beat the kept one by this share
   double smart_seeding_timeout_s = 10.0;  // (0, 120] then explore
-  double random_walk_s = 2.0;             // (0, 30] length of a random walk
+  double random_walk_s = 3.0;             // (0, 30] length of a random walk
   std::uint64_t seed = 1;                 // RNG seed (seed placement)
   // [0, 10] explore: weight of the unknown area near a seed (the share of unknown cells within
   // the scanner's range, in units of a full set of rays at full range). In open country every

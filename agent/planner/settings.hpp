@@ -21,7 +21,7 @@ struct PlannerSettings {
   int flee_knots = 2;               // [1, 8] knots the flee (early turn) term looks at
 
   // Footprint check: extra clearance beyond the robot's exact sweep [m], [0, 0.2].
-  double clearance_margin_m = 0.005;
+  double clearance_margin_m = 0.05;
 
   // Operators.
   double small_step_m = 0.05;           // [1e-4, 2] sigma of a small knot perturbation

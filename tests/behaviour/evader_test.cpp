@@ -142,7 +142,7 @@ TEST_F(EvaderTest, RandomWalkFromEveryModeReturnsToIt) {
     EXPECT_TRUE(out.random_walk);
     t += 1.0;
     EXPECT_EQ(step(std::nullopt, false).mode_name, "random_walk");
-    t += 1.0;  // past random_walk_s = 2 s
+    t += 2.0;  // past random_walk_s = 3 s
     // Seen again while returning to flee keeps it fleeing; otherwise it is back where it was.
     out = step(from == EvaderMode::kFlee ? std::optional(In(100, 50)) : std::nullopt, false);
     EXPECT_EQ(e.mode(), from) << out.mode_name;

@@ -113,9 +113,9 @@ TEST(FrontierTest, BehaviourGoesToTheFrontierAndMovesOnWhenItIsExplored) {
   out = b.Step({0.6, pose, m.g, std::nullopt, true, false, false});
   EXPECT_EQ(out.mode_name, "random_walk");
   EXPECT_TRUE(out.random_walk);
-  out = b.Step({3.0, pose, m.g, std::nullopt, false, false, false});
+  out = b.Step({4.0, pose, m.g, std::nullopt, false, false, false});
   EXPECT_EQ(out.mode_name, "frontier");
-  EXPECT_GT(b.ModeSeconds()[1], 2.0 - 1e-9);
+  EXPECT_GT(b.ModeSeconds()[1], 3.0 - 1e-9);
 }
 
 }  // namespace

@@ -107,10 +107,10 @@ TEST_F(PursuerTest, StuckWalksAtRandomForABoundedTimeThenCarriesOn) {
   BehaviourOutput out = Step(0.1, std::nullopt, /*stuck=*/true);
   EXPECT_EQ(out.mode_name, "random_walk");
   EXPECT_TRUE(out.random_walk);
-  // Still walking before random_walk_s (2 s) is over, even with the stuck flag gone.
-  out = Step(1.5);
+  // Still walking before random_walk_s (3 s) is over, even with the stuck flag gone.
+  out = Step(2.5);
   EXPECT_EQ(out.mode_name, "random_walk");
-  out = Step(2.2);
+  out = Step(3.2);
   EXPECT_EQ(out.mode_name, "explore");
   EXPECT_FALSE(out.random_walk);
 }
@@ -119,7 +119,7 @@ TEST_F(PursuerTest, StuckWhilePursuingReturnsToTheSearchForTheEvader) {
   double t = 0.0;
   for (int i = 0; i <= 10; ++i, t += kTick) Step(t, In(100 + 30 * i * kTick, 150));
   EXPECT_EQ(Step(t, std::nullopt, true).mode_name, "random_walk");
-  EXPECT_EQ(Step(t + 2.5).mode_name, "smart_seeding");
+  EXPECT_EQ(Step(t + 3.5).mode_name, "smart_seeding");
 }
 
 TEST_F(PursuerTest, ReChoosesAtMostTwiceASecond) {

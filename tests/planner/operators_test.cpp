@@ -288,17 +288,18 @@ TEST(Operators, FlipCarriesACornerAcrossItsObstacleToTheOtherWayRound) {
 }
 
 // A wall across the whole map, 1 m thick, with a channel through it that the robot can drive along
-// but not turn in (0.45 m wide: more than its base plus margin, less than its turning disc).
+// but not turn in (0.5 m wide: more than its base plus the 5 cm margins, less than its turning
+// disc).
 OccupancyGrid ChannelMap() {
   OccupancyGrid g = test::FreeMap();
-  test::FillBox(g, 2.0, 0.0, 3.0, 2.3);
+  test::FillBox(g, 2.0, 0.0, 3.0, 2.25);
   test::FillBox(g, 2.0, 2.75, 3.0, 5.08);
   return g;
 }
 
 TEST(Operators, RepairThreadsAPassageTooNarrowToTurnIn) {
   World w(ChannelMap());
-  const Vec2 mid(2.5, 2.525);
+  const Vec2 mid(2.5, 2.5);
   ASSERT_GE(w.map.ClearanceLowerBound(mid), w.radii.band_m);   // passable
   ASSERT_LT(w.map.ClearanceLowerBound(mid), w.radii.outer_m);  // but no room to turn
   // The straight line meets the wall below the channel; no single knot leads through it.
@@ -309,11 +310,17 @@ TEST(Operators, RepairThreadsAPassageTooNarrowToTurnIn) {
   ExpectEndsAndBounds(p, c, w.ctx);
   w.evaluator.Evaluate(c, 0.0, w.eval);
   EXPECT_FALSE(c.collides);
-  // Two new knots, one in front of the wall and one behind it, where the robot can turn.
-  ASSERT_EQ(c.size, 4);
-  EXPECT_LT(c.knots[1].x(), 2.0);
-  EXPECT_GT(c.knots[2].x(), 3.0);
-  for (int i = 1; i <= 2; ++i) EXPECT_GE(w.map.ClearanceLowerBound(c.knots[i]), w.radii.outer_m);
+  // One segment threads the channel, from a knot in front of the wall to one behind it, both
+  // where the robot can turn.
+  int threads = -1;
+  for (int i = 0; i + 1 < c.size; ++i) {
+    if (c.knots[i].x() < 2.0 && c.knots[i + 1].x() > 3.0) threads = i;
+  }
+  ASSERT_GE(threads, 1) << "no interior knot in front of the wall";
+  ASSERT_LT(threads + 1, c.size - 1) << "no interior knot behind the wall";
+  for (const int i : {threads, threads + 1}) {
+    EXPECT_GE(w.map.ClearanceLowerBound(c.knots[i]), w.radii.outer_m) << "knot " << i;
+  }
 }
 
 TEST(Operators, WalkBuildsFeasiblePathsThroughANarrowPassage) {
