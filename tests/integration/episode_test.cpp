@@ -3,8 +3,12 @@
 #include <gtest/gtest.h>
 #include <signal.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "tests/integration/truth_recorder.hpp"
@@ -20,15 +24,25 @@ constexpr double kRobotLengthM = 18.0 * 0.0254;
 
 struct Episode {
   nlohmann::json summary;
-  std::vector<TruthTick> truth;
+  std::vector<TruthTick> truth;  // as heard on the bus (UDP: a loaded machine may drop some)
+  std::string truth_csv;         // pe_sim's own record of every tick (lossless)
   std::string err;
 };
+
+std::string ReadFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
 
 Episode RunPeRun(const std::vector<std::string>& extra) {
   const std::string url = UniqueLcmUrl();
   TruthRecorder recorder(url);
   EXPECT_TRUE(recorder.good());
-  std::vector<std::string> argv = {BinPath("pe_run"), kArena, "--lcm-url", url};
+  const std::string work = TempDir() + "/episode";
+  std::vector<std::string> argv = {BinPath("pe_run"), kArena,       "--lcm-url", url,
+                                   "--record",        "--work-dir", work};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const RunResult r = pe::test::Run(argv, 300s);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -41,6 +55,9 @@ Episode RunPeRun(const std::vector<std::string>& extra) {
     ADD_FAILURE() << "pe_run printed no JSON line: " << r.out << r.err;
   }
   e.truth = recorder.Ticks();
+  e.truth_csv = ReadFile(work + "/truth.csv");
+  EXPECT_GT(e.truth_csv.size(), 100u) << work;
+  std::filesystem::remove_all(work);
   return e;
 }
 
@@ -63,10 +80,11 @@ TEST(Episode, SameSeedGivesTheSameTruthAndAnotherSeedDoesNot) {
   const Episode a = RunPeRun({"--seed", "11"});
   const Episode b = RunPeRun({"--seed", "11"});
   const Episode c = RunPeRun({"--seed", "12"});
-  ASSERT_GT(a.truth.size(), 20u);
-  EXPECT_EQ(a.truth.size(), b.truth.size());
-  EXPECT_TRUE(a.truth == b.truth) << "same seed, different ground truth";
-  EXPECT_FALSE(a.truth == c.truth) << "different seeds, identical ground truth";
+  // Compared on pe_sim's own record: a TRUTH message lost on a loaded machine is not a
+  // difference between the episodes.
+  ASSERT_GT(std::count(a.truth_csv.begin(), a.truth_csv.end(), '\n'), 20);
+  EXPECT_TRUE(a.truth_csv == b.truth_csv) << "same seed, different ground truth";
+  EXPECT_FALSE(a.truth_csv == c.truth_csv) << "different seeds, identical ground truth";
   EXPECT_EQ(a.summary["outcome"], b.summary["outcome"]);
 }
 
@@ -77,7 +95,7 @@ TEST(Episode, LossyDuplicatingBusGivesTheSameEpisode) {
                                   "--sim-arg=--test-duplicate-frames", "--sim-arg=0.1"});
   EXPECT_EQ(clean.summary["outcome"], lossy.summary["outcome"]);
   EXPECT_EQ(clean.summary["sim_time_s"], lossy.summary["sim_time_s"]);
-  EXPECT_TRUE(clean.truth == lossy.truth) << "lost packets changed the episode";
+  EXPECT_TRUE(clean.truth_csv == lossy.truth_csv) << "lost packets changed the episode";
   ASSERT_TRUE(lossy.summary.contains("frames_resent"));
   EXPECT_GT(lossy.summary["frames_resent"].get<long>(), 0);
 }
