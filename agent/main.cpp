@@ -1,6 +1,7 @@
 // pe_agent: the robot firmware. Receives SENSORS_<id>, answers MOTOR_<id>.
 //   pe_agent --role pursuer|evader --id ID --config FILE [--policy parked|line|circle]
 //            [--lcm-url URL] [--summary-out FILE] [--quiet]
+//   pe_agent --config FILE --print-config   (every setting as it would run, as YAML; exit 0)
 // Without --policy the role's behaviour layer and the evolutionary planner drive the robot.
 // Bad flags or a bad configuration: a message naming it, exit 2. SIGINT/SIGTERM: zero command,
 // exit 0. --summary-out: at any exit after start-up (signal, watchdog, LCM failure) the run's
@@ -48,14 +49,18 @@ int main(int argc, char** argv) {
   std::string lcm_url;
   std::string summary_out;
   bool quiet = false;
-  app.add_option("--role", role_name, "pursuer or evader")->required();
-  app.add_option("--id", id, "robot id (channel suffix)")->required();
+  bool print_config = false;
+  app.add_option("--role", role_name, "pursuer or evader (required unless --print-config)");
+  app.add_option("--id", id, "robot id, the channel suffix (required unless --print-config)");
   app.add_option("--config", config_file, "agent configuration YAML")->required();
   app.add_option("--policy", policy_name,
                  "scripted policy replacing the behaviour: parked, line, circle");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own)");
   app.add_option("--summary-out", summary_out, "write the run's JSON summary here at exit");
   app.add_flag("--quiet", quiet, "no informational lines on stderr");
+  app.add_flag("--print-config", print_config,
+               "print every setting of --config as it would run (defaults filled in), as YAML "
+               "that loads back, and exit");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -64,6 +69,13 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (print_config) {
+      const AgentConfig config = LoadAgentConfig(config_file);
+      std::cout << AgentConfigToYaml(config);
+      return 0;
+    }
+    if (role_name.empty()) throw pe::InputError("--role is required");
+    if (id.empty()) throw pe::InputError("--id is required");
     const Role role = ParseRole(role_name, "--role");
     std::optional<Policy> policy;
     if (!policy_name.empty()) policy = ParsePolicy(policy_name, "--policy");

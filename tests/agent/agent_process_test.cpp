@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <fstream>
 #include <lcm/lcm-cpp.hpp>
 #include <pe/agent_telemetry_t.hpp>
 #include <pe/motor_command_t.hpp>
@@ -207,6 +208,32 @@ TEST(AgentCommandLine, BadInputExitsWithTwoAndNamesIt) {
       {bin, "--role", "evader", "--id", "evader", "--config", dir + "/e.yaml", "--frobnicate"});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("frobnicate"), std::string::npos) << r.err;
+}
+
+// --print-config: every setting as the agent would run with it, defaults filled in, as YAML that
+// loads back to the same configuration; a configuration that gives only some settings gets the
+// rest from the defaults.
+TEST(AgentCommandLine, PrintConfigShowsEverySettingAndLoadsBack) {
+  const std::string dir = test::TempDir();
+  std::ofstream(dir + "/short.yaml") << "robot: {id: E1, role: evader}\n"
+                                        "goal: {x_m: 1.0, y_m: 2.0}\n"
+                                        "planner: {population: 12}\n";
+  const test::RunResult r =
+      test::Run({test::BinPath("pe_agent"), "--config", dir + "/short.yaml", "--print-config"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const AgentConfig printed = ParseAgentConfig(r.out, "printed");
+  EXPECT_EQ(printed.planner.population, 12);
+  EXPECT_EQ(printed.planner.clearance_margin_m, AgentConfig{}.planner.clearance_margin_m);
+  EXPECT_EQ(AgentConfigToYaml(printed), r.out) << "the printed configuration does not load back";
+  for (const char* section : {"robot:", "sensors:", "world:", "goal:", "timing:", "planner:",
+                              "control:", "behaviour:", "watchdog:"}) {
+    EXPECT_NE(("\n" + r.out).find(std::string("\n") + section), std::string::npos)
+        << section << r.out;
+  }
+  const test::RunResult bad =
+      test::Run({test::BinPath("pe_agent"), "--config", dir + "/short.yaml"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--role is required"), std::string::npos) << bad.err;
 }
 
 TEST(AgentCommandLine, ExitsAfterTheStartupTimeoutWithoutFrames) {
