@@ -32,7 +32,7 @@ add_library(pe_agent_core STATIC
   tasks/stuck_detector.cpp
   tasks/telemetry_task.cpp)
 target_include_directories(pe_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pe_agent_core PUBLIC pe_common)
+target_link_libraries(pe_agent_core PUBLIC pe_common pe_planner)  # config holds PlannerSettings
 
 # pe_agent_parts: the paper's agent plugged into the firmware (behaviour adapters, planner task,
 # end-of-run summary). Needs the algorithm libraries.

@@ -97,7 +97,13 @@ AgentConfig FromView(const YamlView& root) {
   c.seed = ReadSeed(root, c.seed);
   if (root.Has("planner")) {
     const YamlView p = root.Child("planner");
-    c.planner.population = p.Int("population", 2, 256, c.planner.population);
+    planner::PlannerSettings& lib = c.planner.settings;
+    for (const planner::PlannerIntField& f : planner::PlannerIntFields()) {
+      lib.*f.member = p.Int(f.name, f.min, f.max, lib.*f.member);
+    }
+    for (const planner::PlannerDoubleField& f : planner::PlannerDoubleFields()) {
+      lib.*f.member = p.Double(f.name, f.min, f.max, lib.*f.member);
+    }
     c.planner.cycles_per_tick = p.Int("cycles_per_tick", 0, 1000000, c.planner.cycles_per_tick);
     c.planner.time_budget_ms = p.Double("time_budget_ms", 0.0, 1000.0, c.planner.time_budget_ms);
     if (p.Has("budget")) {
@@ -114,8 +120,6 @@ AgentConfig FromView(const YamlView& root) {
     c.planner.flee_horizon_m = p.Double("flee_horizon_m", kTiny, 50.0, c.planner.flee_horizon_m);
     c.planner.unreachable_after_s =
         p.Double("unreachable_after_s", kTiny, 600.0, c.planner.unreachable_after_s);
-    c.planner.clearance_margin_m =
-        p.Double("clearance_margin_m", 0.0, 0.2, c.planner.clearance_margin_m);
   }
   if (root.Has("control")) {
     const YamlView k = root.Child("control");
@@ -288,14 +292,18 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "seed" << YAML::Value << std::to_string(c.seed);
 
   out << YAML::Key << "planner" << YAML::Value << YAML::BeginMap;
-  out << YAML::Key << "population" << YAML::Value << c.planner.population;
+  for (const planner::PlannerIntField& f : planner::PlannerIntFields()) {
+    out << YAML::Key << f.name << YAML::Value << c.planner.settings.*f.member;
+  }
+  for (const planner::PlannerDoubleField& f : planner::PlannerDoubleFields()) {
+    out << YAML::Key << f.name << YAML::Value << c.planner.settings.*f.member;
+  }
   out << YAML::Key << "cycles_per_tick" << YAML::Value << c.planner.cycles_per_tick;
   out << YAML::Key << "time_budget_ms" << YAML::Value << c.planner.time_budget_ms;
   out << YAML::Key << "budget" << YAML::Value << BudgetName(c.planner.budget);
   out << YAML::Key << "flee_weight" << YAML::Value << c.planner.flee_weight;
   out << YAML::Key << "flee_horizon_m" << YAML::Value << c.planner.flee_horizon_m;
   out << YAML::Key << "unreachable_after_s" << YAML::Value << c.planner.unreachable_after_s;
-  out << YAML::Key << "clearance_margin_m" << YAML::Value << c.planner.clearance_margin_m;
   out << YAML::EndMap;
 
   out << YAML::Key << "control" << YAML::Value << YAML::BeginMap;

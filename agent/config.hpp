@@ -29,7 +29,11 @@
 //     motor_hz: 20, telemetry_hz: 5, belief_hz: 1
 //   seed: 1                          unsigned 64-bit
 //   planner:
-//     population: 16                 paths kept, [2, 256]
+//     every field of planner::PlannerSettings under its own name, with its range and default
+//     (agent/planner/settings.hpp): population 16, collision_weight (C_w) 10, arc_weight (A_w)
+//     0.02, penetration_weight (P_w) 1, flee_knots 2, the operator rates, clearance_margin_m
+//     0.05 (room kept beyond the robot's swept footprint [m]: path following cuts corners by
+//     about this much), switch_margin_m 1, max_reverse_m 1, ...; and the agent's own:
 //     cycles_per_tick: 25            planning cycles per planner run (budget: cycles), [0, 1e6]
 //     time_budget_ms: 5              wall time per planner run (budget: time), [0, 1000]
 //     budget: cycles | time          cycles: deterministic (lockstep); time: real-time runs only
@@ -39,8 +43,6 @@
 //     flee_horizon_m: 3.048          ... this distance along it [m], (0, 50], and leaves away
 //                                    from it (agent/planner/flee_term.hpp)
 //     unreachable_after_s: 3         best path colliding this long: goal unreachable, (0, 600]
-//     clearance_margin_m: 0.05       room kept beyond the robot's swept footprint [m], [0, 0.2]:
-//                                    path following cuts corners by about this much
 //   control:
 //     lookahead_m: 0.6096            pure-pursuit carrot distance [m], (0, 10]
 //     stuck_window_s: 3              stuck: moved less than stuck_distance_m in this window
@@ -91,6 +93,7 @@
 #include <optional>
 #include <string>
 
+#include "agent/planner/settings.hpp"
 #include "common/geometry.hpp"
 
 namespace pe::agent {
@@ -146,14 +149,16 @@ struct TimingConfig {
 };
 
 struct PlannerConfig {
-  int population = 16;
+  // The planner library's own settings (population, weights C_w, A_w, P_w, flee knots, operator
+  // rates, margin, ...), each read from and printed to this section under its field name, with
+  // the range of agent/planner/settings.cpp's table.
+  planner::PlannerSettings settings;
   int cycles_per_tick = 25;
   double time_budget_ms = 5.0;
   PlannerBudget budget = PlannerBudget::kCycles;
   double flee_weight = 2.0;
   double flee_horizon_m = 120.0 * kMetresPerInch;
   double unreachable_after_s = 3.0;
-  double clearance_margin_m = 0.05;
 };
 
 struct BehaviourConfig {

@@ -8,19 +8,8 @@
 namespace pe::planner {
 namespace {
 
-// One table of (name, member, range) keeps loading and validation in step.
-struct DoubleField {
-  const char* name;
-  double PlannerSettings::*member;
-  double min;
-  double max;
-};
-struct IntField {
-  const char* name;
-  int PlannerSettings::*member;
-  int min;
-  int max;
-};
+using IntField = PlannerIntField;
+using DoubleField = PlannerDoubleField;
 
 constexpr IntField kIntFields[] = {
     {"population", &PlannerSettings::population, 2, 256},
@@ -53,6 +42,9 @@ const DoubleField kDoubleFields[] = {
 };
 
 }  // namespace
+
+std::span<const PlannerIntField> PlannerIntFields() { return kIntFields; }
+std::span<const PlannerDoubleField> PlannerDoubleFields() { return kDoubleFields; }
 
 void ValidatePlannerSettings(const PlannerSettings& s, const std::string& where) {
   const auto fail = [&](const char* name, double v, double lo, double hi) {

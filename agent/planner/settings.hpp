@@ -2,6 +2,7 @@
 // Settings of the evolutionary path planner. Every field has its unit, range and default;
 // ValidatePlannerSettings enforces the ranges (the agent configuration sets the planner's fields).
 
+#include <span>
 #include <string>
 
 #include "common/input_error.hpp"  // ValidatePlannerSettings throws it
@@ -57,6 +58,23 @@ struct PlannerSettings {
   // where it stands (the way back out of a pocket too narrow to turn in) [m], [0, 5]; 0: never.
   double max_reverse_m = 1.0;
 };
+
+// Every field with its name (the YAML key) and range: the one table that loading, printing and
+// validation go through.
+struct PlannerDoubleField {
+  const char* name;
+  double PlannerSettings::*member;
+  double min;
+  double max;
+};
+struct PlannerIntField {
+  const char* name;
+  int PlannerSettings::*member;
+  int min;
+  int max;
+};
+std::span<const PlannerIntField> PlannerIntFields();
+std::span<const PlannerDoubleField> PlannerDoubleFields();
 
 // Throws InputError("<where>: <field>: ...") when a field is out of range.
 void ValidatePlannerSettings(const PlannerSettings& s, const std::string& where = "planner");

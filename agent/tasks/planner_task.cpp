@@ -19,10 +19,7 @@ constexpr double kThreatMovedM = 0.05;
 }  // namespace
 
 planner::PlannerSettings PlannerSettingsFor(const AgentConfig& config) {
-  planner::PlannerSettings s;
-  s.population = config.planner.population;
-  s.clearance_margin_m = config.planner.clearance_margin_m;
-  return s;
+  return config.planner.settings;
 }
 
 PlannerTask::PlannerTask(const AgentConfig& config, MonotonicClockUs clock)

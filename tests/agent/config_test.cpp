@@ -27,7 +27,7 @@ TEST(AgentConfig, MinimalFileGetsTheDefaults) {
   EXPECT_DOUBLE_EQ(c.max_wheel_speed_mps, 0.762);
   EXPECT_EQ(c.vision.rays, 180);
   EXPECT_DOUBLE_EQ(c.timing.tick_hz, 20.0);
-  EXPECT_EQ(c.planner.population, 16);
+  EXPECT_EQ(c.planner.settings.population, 16);
   EXPECT_EQ(c.planner.cycles_per_tick, 25);
   EXPECT_DOUBLE_EQ(c.watchdog.frame_timeout_s, 0.5);
   EXPECT_FALSE(c.goal.has_value());
@@ -46,7 +46,11 @@ TEST(AgentConfig, SaveThenLoadGivesTheSameConfig) {
   c.goal = GoalConfig{1.0 / 3.0, 11.0, 0.25};
   c.timing.behaviour_hz = 7.0;
   c.seed = 18446744073709551615ULL;
-  c.planner = {32, 50, 2.5};
+  c.planner.settings.population = 32;
+  c.planner.settings.arc_weight = 0.1 / 3.0;  // a library setting, exact through the file
+  c.planner.settings.route_interval_cycles = 77;
+  c.planner.cycles_per_tick = 50;
+  c.planner.time_budget_ms = 2.5;
   c.control.lookahead_m = 0.7;
   c.watchdog = {0.25, 3.0, 9.0};
   c.behaviour.pursuer_kind = PursuerKind::kNaive;
@@ -61,6 +65,35 @@ TEST(AgentConfig, SaveThenLoadGivesTheSameConfig) {
   EXPECT_EQ(d.range_sensors[2].max_m, 0.1 / 3.0);
   EXPECT_EQ(d.vision.rays, 91);
   EXPECT_EQ(d.world.origin_x_m, -1.0);
+}
+
+// Every planner library setting is reachable from the configuration (and so from --set), under
+// its own name and with the library's range.
+TEST(AgentConfig, EveryPlannerSettingIsReadWithItsRange) {
+  const AgentConfig c = ParseAgentConfig(
+      "robot: {id: p, role: pursuer}\nplanner: {collision_weight: 4, arc_weight: 0.5, "
+      "penetration_weight: 3, flee_knots: 3, walk_probability: 0.2, switch_margin_m: 0.25, "
+      "max_reverse_m: 2}",
+      "a.yaml");
+  const planner::PlannerSettings& s = c.planner.settings;
+  EXPECT_EQ(s.collision_weight, 4.0);
+  EXPECT_EQ(s.arc_weight, 0.5);
+  EXPECT_EQ(s.penetration_weight, 3.0);
+  EXPECT_EQ(s.flee_knots, 3);
+  EXPECT_EQ(s.walk_probability, 0.2);
+  EXPECT_EQ(s.switch_margin_m, 0.25);
+  EXPECT_EQ(s.max_reverse_m, 2.0);
+  EXPECT_EQ(s.population, planner::PlannerSettings{}.population);  // the rest keep the defaults
+  // Every field of the library's table is printed, so --set finds it.
+  const std::string yaml = AgentConfigToYaml(c);
+  for (const auto& f : planner::PlannerIntFields()) {
+    EXPECT_NE(yaml.find(std::string("  ") + f.name + ":"), std::string::npos) << f.name;
+  }
+  for (const auto& f : planner::PlannerDoubleFields()) {
+    EXPECT_NE(yaml.find(std::string("  ") + f.name + ":"), std::string::npos) << f.name;
+  }
+  EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nplanner: {walk_probability: 0.9}"),
+            "a.yaml: planner.walk_probability: value 0.9 is outside [0, 0.5]");
 }
 
 TEST(AgentConfig, BadFieldsAreNamed) {

@@ -331,7 +331,7 @@ int Main(int argc, char** argv) {
       {"physics_substeps", scenario.physics_substeps},
       {"vision_rays", scenario.sensors.vision_rays},
       {"vision_range_m", scenario.sensors.vision_range_m},
-      {"planner_population", agent::AgentConfig{}.planner.population},
+      {"planner_population", agent::AgentConfig{}.planner.settings.population},
       {"planner_cycles_per_tick", agent::AgentConfig{}.planner.cycles_per_tick},
       {"explore_seeds", agent::AgentConfig{}.behaviour.explore_seeds},
       {"seed_rays", agent::AgentConfig{}.behaviour.seed_rays},
