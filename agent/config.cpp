@@ -154,6 +154,10 @@ AgentConfig FromView(const YamlView& root) {
         b.Double("smart_seeding_timeout_s", kTiny, 120.0, r.smart_seeding_timeout_s);
     r.resume_after_s = b.Double("resume_after_s", kTiny, 120.0, r.resume_after_s);
     r.evade_radius_m = b.Double("evade_radius_m", 0.0, 100.0, r.evade_radius_m);
+    r.unknown_weight = b.Double("unknown_weight", 0.0, 10.0, r.unknown_weight);
+    r.explore_min_hop_m = b.Double("explore_min_hop_m", 0.0, 100.0, r.explore_min_hop_m);
+    r.score_change = b.Double("score_change", kTiny, 1.0, r.score_change);
+    r.keep_margin = b.Double("keep_margin", 0.0, 1.0, r.keep_margin);
     if (b.Has("pursuer_kind")) {
       const std::string k = b.String("pursuer_kind");
       if (k == "paper") {
@@ -335,6 +339,10 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "smart_seeding_timeout_s" << YAML::Value << b.smart_seeding_timeout_s;
   out << YAML::Key << "resume_after_s" << YAML::Value << b.resume_after_s;
   out << YAML::Key << "evade_radius_m" << YAML::Value << b.evade_radius_m;
+  out << YAML::Key << "unknown_weight" << YAML::Value << b.unknown_weight;
+  out << YAML::Key << "explore_min_hop_m" << YAML::Value << b.explore_min_hop_m;
+  out << YAML::Key << "score_change" << YAML::Value << b.score_change;
+  out << YAML::Key << "keep_margin" << YAML::Value << b.keep_margin;
   out << YAML::Key << "pursuer_kind" << YAML::Value << PursuerKindName(b.pursuer_kind);
   out << YAML::Key << "evader_intent" << YAML::Value << EvaderIntentName(b.evader_intent);
   out << YAML::Key << "evader_kind" << YAML::Value << EvaderKindName(b.evader_kind);

@@ -73,6 +73,14 @@
 //     smart_seeding_timeout_s: 10    smart seeding gives up after this [s], (0, 120]
 //     resume_after_s: 5              evader: unseen this long: back to the goal [s], (0, 120]
 //     evade_radius_m: 0              evader: hiding points within this [m], 0 = anywhere, [0, 100]
+//     unknown_weight: 0.5            pursuer explore: weight of the unknown area near a seed
+//                                    (agent/behaviour/pursuer.hpp), [0, 10]
+//     explore_min_hop_m: 1.5         pursuer explore: a new seed lies at least this far off [m],
+//                                    [0, 100]
+//     score_change: 0.1              both: relative score change of the kept seed (explore,
+//                                    hiding point) that re-chooses it, (0, 1]
+//     keep_margin: 0.05              both: a seed re-chosen on a score change must beat the kept
+//                                    one by this share, [0, 1]
 //     pursuer_kind: paper            pursuer: paper (prediction, smart seeding) | naive (chase
 //                                    the sighting, then the last sighting, then Algorithm 3;
 //                                    agent/behaviour/naive_pursuer.hpp), default paper
@@ -179,6 +187,10 @@ struct BehaviourConfig {
   double smart_seeding_timeout_s = 10.0;
   double resume_after_s = 5.0;
   double evade_radius_m = 0.0;
+  double unknown_weight = 0.5;     // pursuer explore: weight of unknown area near a seed
+  double explore_min_hop_m = 1.5;  // pursuer explore: a new seed at least this far off [m]
+  double score_change = 0.1;       // both: relative score change that re-chooses the seed
+  double keep_margin = 0.05;       // both: a re-chosen seed must beat the kept one by this share
   PursuerKind pursuer_kind = PursuerKind::kPaper;
   EvaderIntent evader_intent = EvaderIntent::kGoal;
   EvaderKind evader_kind = EvaderKind::kPaper;

@@ -75,6 +75,10 @@ behaviour::PursuerSettings PursuerSettingsFor(const AgentConfig& c) {
   s.rechoose_hz = b.rechoose_hz;
   s.sight_lost_s = b.sight_lost_s;
   s.smart_seeding_timeout_s = b.smart_seeding_timeout_s;
+  s.unknown_weight = b.unknown_weight;
+  s.explore_min_hop_m = b.explore_min_hop_m;
+  s.score_change = b.score_change;
+  s.keep_margin = b.keep_margin;
   s.random_walk_s = c.control.random_walk_s;
   s.seed = c.seed ^ kPursuerSalt;
   s.use_prediction = b.prediction;
@@ -90,6 +94,8 @@ behaviour::EvaderSettings EvaderSettingsFor(const AgentConfig& c) {
   s.seeds = SeedSettingsFor(c);
   s.evade_radius_m = b.evade_radius_m;
   s.resume_after_s = b.resume_after_s;
+  s.score_change = b.score_change;
+  s.keep_margin = b.keep_margin;
   s.sight_lost_s = b.sight_lost_s;
   s.rechoose_hz = b.rechoose_hz;
   s.random_walk_s = c.control.random_walk_s;

@@ -44,6 +44,29 @@ struct Rig {
   std::int64_t tick = 0;
 };
 
+// The behaviours' weights and thresholds in the configuration reach the behaviour layers.
+TEST(Wiring, BehaviourWeightsReachTheBehaviours) {
+  AgentConfig c = ParseAgentConfig(
+      "robot: {id: p, role: pursuer}\nbehaviour: {unknown_weight: 2.5, explore_min_hop_m: 0.5, "
+      "score_change: 0.3, keep_margin: 0.2, smart_seeding_timeout_s: 7, resume_after_s: 9}",
+      "a.yaml");
+  const behaviour::PursuerSettings p = PursuerSettingsFor(c);
+  EXPECT_EQ(p.unknown_weight, 2.5);
+  EXPECT_EQ(p.explore_min_hop_m, 0.5);
+  EXPECT_EQ(p.score_change, 0.3);
+  EXPECT_EQ(p.keep_margin, 0.2);
+  EXPECT_EQ(p.smart_seeding_timeout_s, 7.0);
+  const behaviour::EvaderSettings e = EvaderSettingsFor(c);
+  EXPECT_EQ(e.score_change, 0.3);
+  EXPECT_EQ(e.keep_margin, 0.2);
+  EXPECT_EQ(e.resume_after_s, 9.0);
+  // The defaults are the behaviours' own.
+  const AgentConfig d = ParseAgentConfig("robot: {id: p, role: pursuer}", "a.yaml");
+  EXPECT_EQ(PursuerSettingsFor(d).unknown_weight, behaviour::PursuerSettings{}.unknown_weight);
+  EXPECT_EQ(PursuerSettingsFor(d).score_change, behaviour::PursuerSettings{}.score_change);
+  EXPECT_EQ(EvaderSettingsFor(d).keep_margin, behaviour::EvaderSettings{}.keep_margin);
+}
+
 TEST(Wiring, EvaderGoesToItsGoalOnThePlannersPath) {
   Rig rig(Role::kEvader);
   rig.Start();
