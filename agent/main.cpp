@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   bool print_config = false;
   app.add_option("--role", role_name, "pursuer or evader (required unless --print-config)");
   app.add_option("--id", id, "robot id, the channel suffix (required unless --print-config)");
-  app.add_option("--config", config_file, "agent configuration YAML")->required();
+  app.add_option("--config", config_file, "agent configuration YAML (required)");
   app.add_option("--policy", policy_name,
                  "scripted policy replacing the behaviour: parked, line, circle");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own)");
@@ -70,12 +70,14 @@ int main(int argc, char** argv) {
 
   try {
     if (print_config) {
+      if (config_file.empty()) throw pe::InputError("--print-config needs --config FILE");
       const AgentConfig config = LoadAgentConfig(config_file);
       std::cout << AgentConfigToYaml(config);
       return 0;
     }
     if (role_name.empty()) throw pe::InputError("--role is required");
     if (id.empty()) throw pe::InputError("--id is required");
+    if (config_file.empty()) throw pe::InputError("--config is required");
     const Role role = ParseRole(role_name, "--role");
     std::optional<Policy> policy;
     if (!policy_name.empty()) policy = ParsePolicy(policy_name, "--policy");
