@@ -170,6 +170,20 @@ std::string Scenario(double time_limit_s) {
   return path;
 }
 
+// Writes `scenario` (one of Scenario()'s) with its map replaced by `map_yaml` to `out`; returns
+// out.
+std::string OnMap(const std::string& scenario, const std::string& map_yaml,
+                  const std::string& out) {
+  std::ifstream in(scenario);
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  const std::string open = pe::test::SourcePath("maps/open.yaml");
+  text.replace(text.find(open), open.size(), map_yaml);
+  std::ofstream(out) << text;
+  return out;
+}
+
 // The raw value of a key in a flat JSON line.
 std::string Field(const std::string& json, const std::string& key) {
   const auto k = json.find("\"" + key + "\":");
@@ -263,14 +277,8 @@ TEST(Lockstep, APictureWithTransparentPixelsIsNamedInAWarning) {
   std::ofstream(dir + "/clear.yaml")
       << "image: clear.png\nresolution: 0.0254\norigin: [0.0, 0.0, 0.0]\n"
          "obstacle_colours:\n  - {min_rgb: [0, 0, 0], max_rgb: [100, 100, 100]}\n";
-  std::ifstream in(Scenario(1.0));
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string scenario = text.str();
-  scenario.replace(scenario.find(pe::test::SourcePath("maps/open.yaml")),
-                   pe::test::SourcePath("maps/open.yaml").size(), dir + "/clear.yaml");
-  std::ofstream(dir + "/clear_scenario.yaml") << scenario;
-  const Episode ep = RunLockstep(dir + "/clear_scenario.yaml", {});
+  const Episode ep =
+      RunLockstep(OnMap(Scenario(1.0), dir + "/clear.yaml", dir + "/clear_scenario.yaml"), {});
   EXPECT_EQ(ep.exit_code, 0) << ep.err;
   EXPECT_NE(ep.err.find("warning: picture " + dir + "/clear.png has"), std::string::npos) << ep.err;
   EXPECT_NE(ep.err.find("transparent pixels"), std::string::npos) << ep.err;
@@ -376,14 +384,7 @@ TEST(BadInput, FlagsAndFilesExitTwoNamingTheCulprit) {
   const std::string dir = pe::test::TempDir();
   std::ofstream(dir + "/bad.png") << "not a picture";
   std::ofstream(dir + "/bad.yaml") << "image: bad.png\nresolution: 0.0254\norigin: [0, 0, 0]\n";
-  std::ifstream in(scenario);
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  text.replace(text.find(pe::test::SourcePath("maps/open.yaml")),
-               pe::test::SourcePath("maps/open.yaml").size(), dir + "/bad.yaml");
-  std::ofstream(dir + "/s.yaml") << text;
-  r = run({dir + "/s.yaml"});
+  r = run({OnMap(scenario, dir + "/bad.yaml", dir + "/s.yaml")});
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("bad.yaml: image"), std::string::npos) << r.err;
 }

@@ -152,18 +152,20 @@ TEST(Scenario, UnknownRoleDuplicateIdsAndPursuerCount) {
             std::string::npos);
 }
 
-TEST(Scenario, StartInsideAnObstacleIsNamed) {
-  // Find an obstacle cell of the arena and start the evader on it.
+// The centre of the first obstacle cell of the arena away from its border walls (zero if none).
+Vec2 ArenaObstacleCell() {
   const MapData map = LoadMap(test::SourcePath("maps/arena.yaml"));
-  Vec2 at = Vec2::Zero();
-  for (int y = 100; y < map.grid.height() - 100 && at.x() == 0.0; ++y) {
+  for (int y = 100; y < map.grid.height() - 100; ++y) {
     for (int x = 100; x < map.grid.width() - 100; ++x) {
-      if (map.grid.At(x, y) == Cell::kOccupied) {
-        at = map.grid.CellCenter(x, y);
-        break;
-      }
+      if (map.grid.At(x, y) == Cell::kOccupied) return map.grid.CellCenter(x, y);
     }
   }
+  return Vec2::Zero();
+}
+
+TEST(Scenario, StartInsideAnObstacleIsNamed) {
+  // Start the evader on an obstacle cell of the arena.
+  const Vec2 at = ArenaObstacleCell();
   ASSERT_GT(at.x(), 0.0);
   const std::string e = ErrorOf(
       Replace(kGood, "start: {x_m: 14.24, y_m: 1.0}",
@@ -183,16 +185,7 @@ TEST(Scenario, StartInsideAnObstacleIsNamed) {
 }
 
 TEST(Scenario, GoalInsideAnObstacleIsRefusedWithItsPosition) {
-  const MapData map = LoadMap(test::SourcePath("maps/arena.yaml"));
-  Vec2 at = Vec2::Zero();
-  for (int y = 100; y < map.grid.height() - 100 && at.x() == 0.0; ++y) {
-    for (int x = 100; x < map.grid.width() - 100; ++x) {
-      if (map.grid.At(x, y) == Cell::kOccupied) {
-        at = map.grid.CellCenter(x, y);
-        break;
-      }
-    }
-  }
+  const Vec2 at = ArenaObstacleCell();
   ASSERT_GT(at.x(), 0.0);
   char goal[80];
   std::snprintf(goal, sizeof goal, "x_m: %.4f, y_m: %.4f", at.x(), at.y());
