@@ -42,7 +42,8 @@ Firmware::Firmware(const AgentConfig& config, std::optional<Policy> policy, Firm
     : config_(config),
       gate_(config.robot_id, config.vision.rays,
             LimitsFor(config.world.origin_x_m, config.world.origin_y_m, config.world.width_m,
-                      config.world.height_m, config.vision.range_m)),
+                      config.world.height_m, config.vision.range_m, config.vision.fov_deg,
+                      config.timing.tick_hz)),
       scheduler_(std::move(clock)),
       motion_(config.max_wheel_speed_mps, config.control.stuck_window_s) {
   state_.belief = EmptyBelief(config_.world);

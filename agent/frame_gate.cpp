@@ -21,7 +21,7 @@ const char* VerdictName(FrameVerdict v) {
 }
 
 FrameLimits LimitsFor(double origin_x_m, double origin_y_m, double width_m, double height_m,
-                      double vision_range_m) {
+                      double vision_range_m, double vision_fov_deg, double tick_hz) {
   constexpr double kMarginM = 1.0;
   FrameLimits l;
   l.min_x_m = origin_x_m - kMarginM;
@@ -29,6 +29,8 @@ FrameLimits LimitsFor(double origin_x_m, double origin_y_m, double width_m, doub
   l.min_y_m = origin_y_m - kMarginM;
   l.max_y_m = origin_y_m + height_m + kMarginM;
   l.max_ray_m = vision_range_m * 1.001 + 0.01;
+  l.max_ray_angle_rad = 0.5 * vision_fov_deg * kPi / 180.0 + 1e-3;
+  l.tick_hz = tick_hz;
   return l;
 }
 
@@ -36,6 +38,13 @@ std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int
                           const FrameLimits& limits) {
   if (f.robot_id != robot_id) return "robot id '" + f.robot_id + "' is not '" + robot_id + "'";
   if (f.utime_us < 0 || f.tick < 0) return "negative utime or tick";
+  if (limits.tick_hz > 0.0) {
+    const double expected_us = static_cast<double>(f.tick) * 1e6 / limits.tick_hz;
+    if (std::abs(static_cast<double>(f.utime_us) - expected_us) > 0.5e6 / limits.tick_hz) {
+      return "utime " + std::to_string(f.utime_us) + " us is not tick " + std::to_string(f.tick) +
+             " at the configured tick_hz";
+    }
+  }
   if (!std::isfinite(f.pose.x) || !std::isfinite(f.pose.y) || !std::isfinite(f.pose.theta)) {
     return "non-finite pose";
   }
@@ -62,6 +71,9 @@ std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int
     if (!std::isfinite(r.angle_rad) || !std::isfinite(r.distance_m) || r.distance_m < 0.0 ||
         r.distance_m > limits.max_ray_m) {
       return "bad ray";
+    }
+    if (std::abs(r.angle_rad) > limits.max_ray_angle_rad) {
+      return "ray angle outside the configured field of view";
     }
     switch (r.hit) {
       case RayHit::kNothing:

@@ -26,12 +26,18 @@ const char* VerdictName(FrameVerdict v);
 struct FrameLimits {
   double min_x_m = -1e300, max_x_m = 1e300, min_y_m = -1e300, max_y_m = 1e300;
   double max_ray_m = 1e300;  // vision and range-sensor distances
+  // |ray angle| from the heading: half the scanner's field of view (the configured
+  // sensors.vision_fov_deg), with a little slack for the float angles.
+  double max_ray_angle_rad = 1e300;
+  // > 0: a frame's utime is its tick at this rate (the configured timing.tick_hz), within half a
+  // period; a frame from a simulator at another rate is refused, since every task rate assumes it.
+  double tick_hz = 0.0;
 };
 
 // The world's bounds with a margin of one metre, and the vision range (a range sensor never
 // reaches further than the longer of it and its own maximum).
 FrameLimits LimitsFor(double origin_x_m, double origin_y_m, double width_m, double height_m,
-                      double vision_range_m);
+                      double vision_range_m, double vision_fov_deg = 360.0, double tick_hz = 0.0);
 
 // Empty when the frame is well formed for this robot, else the reason: wrong robot id,
 // non-finite or negative values, a pose outside the limits, a distance beyond the limits, a ray

@@ -80,6 +80,29 @@ TEST(Firmware, StaleForeignAndMalformedFramesAreIgnoredAndCounted) {
   EXPECT_EQ(fw.Handle(rig.Frame(5)).verdict, FrameVerdict::kAccept);  // still serving
 }
 
+// The configured field of view and tick rate are what frames are checked against: rays outside
+// the field of view, or a utime that is not the tick at tick_hz (a simulator at another rate),
+// are malformed frames, refused and counted.
+TEST(Firmware, FramesOutsideTheConfiguredFieldOfViewOrRateAreRejected) {
+  Rig rig;
+  rig.config.vision.fov_deg = 180.0;
+  Firmware fw(rig.config);
+  EXPECT_EQ(fw.Handle(rig.Frame(0)).verdict, FrameVerdict::kAccept);  // rays within +-90 degrees
+  SensorFrame behind = rig.Frame(1);
+  behind.rays[0].angle_rad = 2.0f;  // 115 degrees off the heading
+  SensorFrame other_rate = rig.Frame(1);
+  other_rate.utime_us = 2 * other_rate.utime_us + 1000;  // tick 1 at 10 Hz, not at 20
+  for (const SensorFrame& f : {behind, other_rate}) {
+    const Firmware::Answer a = fw.Handle(f);
+    EXPECT_EQ(a.verdict, FrameVerdict::kMalformed) << a.why;
+    EXPECT_FALSE(a.command);
+  }
+  EXPECT_NE(fw.Handle(behind).why.find("field of view"), std::string::npos);
+  EXPECT_NE(fw.Handle(other_rate).why.find("tick_hz"), std::string::npos);
+  EXPECT_EQ(fw.counters().rejected, 4);
+  EXPECT_EQ(fw.Handle(rig.Frame(1)).verdict, FrameVerdict::kAccept);
+}
+
 TEST(Firmware, FramesBeyondWhatTheRobotCanSenseAreRejected) {
   Rig rig;
   Firmware fw(rig.config);
