@@ -63,8 +63,8 @@ void ReadPngBytes(png_structp png, png_bytep data, png_size_t length) {
 bool DecodePngInto(const Bytes& bytes, cv::Mat* bgra, std::string* why) {
   PngError err{};
   PngInput in{&bytes, 0};
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, OnPngError,
-                                           IgnorePngWarning);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &err, OnPngError, IgnorePngWarning);
   if (png == nullptr) {
     *why = "cannot start the PNG decoder";
     return false;
