@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "tools/pe_experiment/episode_record.hpp"
+#include "tools/pe_experiment/report.hpp"
 
 namespace pe::experiment {
 namespace {
@@ -55,6 +56,42 @@ TEST(Motion, TheAgentSummaryGivesFiringsAndHolds) {
   EXPECT_EQ(a.stuck_firings, 4);
   ASSERT_EQ(a.holds_s.size(), 2u);
   EXPECT_DOUBLE_EQ(a.holds_s[1].second, 3.25);
+}
+
+}  // namespace
+}  // namespace pe::experiment
+
+namespace pe::experiment {
+namespace {
+
+std::string HeaderOf(const std::vector<EpisodeRecord>& records) {
+  const std::string path = std::filesystem::temp_directory_path() / "pe_header_test.csv";
+  WriteEpisodesCsv(records, path);
+  std::ifstream in(path);
+  std::string header;
+  std::getline(in, header);
+  std::filesystem::remove(path);
+  return header;
+}
+
+// episodes.csv has one header for every run of an experiment: every mode of both roles, used or
+// not (runs, and later shards, that saw different modes must still line up column for column).
+TEST(EpisodesCsv, ModeColumnsAreFixedWhateverTheEpisodesDid) {
+  EpisodeRecord explored;
+  explored.pursuer.mode_time_s = {{"explore", 30.0}};
+  explored.evader.mode_time_s = {{"go_to_goal", 30.0}};
+  EpisodeRecord chased = explored;
+  chased.pursuer.mode_time_s = {{"pursue", 5.0}, {"random_walk", 3.0}};
+  chased.evader.mode_time_s = {{"flee", 4.0}};
+  const std::string header = HeaderOf({explored});
+  EXPECT_EQ(header, HeaderOf({chased}));
+  EXPECT_EQ(header, HeaderOf({}));
+  for (const char* column :
+       {"pursuer_explore_s", "pursuer_smart_seeding_s", "pursuer_pursue_s", "pursuer_random_walk_s",
+        "pursuer_last_sighting_s", "evader_go_to_goal_s", "evader_flee_s", "evader_evade_s",
+        "evader_random_walk_s", "evader_run_away_s"}) {
+    EXPECT_NE(header.find(std::string(",") + column + ","), std::string::npos) << column;
+  }
 }
 
 }  // namespace

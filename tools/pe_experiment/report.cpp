@@ -1,5 +1,6 @@
 #include "tools/pe_experiment/report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iomanip>
@@ -7,6 +8,10 @@
 #include <set>
 #include <sstream>
 
+#include "agent/behaviour/direct_evader.hpp"
+#include "agent/behaviour/evader.hpp"
+#include "agent/behaviour/naive_pursuer.hpp"
+#include "agent/behaviour/pursuer.hpp"
 #include "common/input_error.hpp"
 #include "tools/pe_experiment/stats.hpp"
 
@@ -149,9 +154,25 @@ std::vector<std::string> ModeNames(const std::vector<EpisodeRecord>& records, bo
   return {names.begin(), names.end()};
 }
 
+std::vector<std::string> CsvModeNames(const std::vector<EpisodeRecord>& records, bool pursuer) {
+  std::vector<std::string> names;
+  const auto add = [&](std::string_view name) {
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.emplace_back(name);
+  };
+  if (pursuer) {
+    for (const std::string_view m : behaviour::PursuerBehaviour::kModeNames) add(m);
+    for (const std::string_view m : behaviour::NaivePursuerBehaviour::kModeNames) add(m);
+  } else {
+    for (const std::string_view m : behaviour::EvaderBehaviour::kModeNames) add(m);
+    for (const std::string_view m : behaviour::DirectEvaderBehaviour::kModeNames) add(m);
+  }
+  for (const std::string& m : ModeNames(records, pursuer)) add(m);  // a scripted policy's own
+  return names;
+}
+
 void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::string& path) {
-  const auto pursuer_modes = ModeNames(records, true);
-  const auto evader_modes = ModeNames(records, false);
+  const auto pursuer_modes = CsvModeNames(records, true);
+  const auto evader_modes = CsvModeNames(records, false);
   std::ofstream out = OpenOrThrow(path);
   out << "scenario,seed,outcome,sim_time_s,evader_goal_distance_in,pursuer_evader_distance_in";
   for (const auto& m : pursuer_modes) out << ",pursuer_" << m << "_s";

@@ -12,6 +12,10 @@ namespace pe::experiment {
 
 // The behaviour (mode) names seen across all episodes, per role, sorted.
 std::vector<std::string> ModeNames(const std::vector<EpisodeRecord>& records, bool pursuer);
+// episodes.csv's fixed mode columns: every mode of every behaviour of the role (paper and naive
+// pursuer; paper and direct evader), used or not, in the behaviours' order, then any other mode
+// the records hold; so that runs and shards of one experiment share one header.
+std::vector<std::string> CsvModeNames(const std::vector<EpisodeRecord>& records, bool pursuer);
 
 void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::string& path);
 
