@@ -223,7 +223,8 @@ TEST(AgentCommandLine, PrintConfigShowsEverySettingAndLoadsBack) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const AgentConfig printed = ParseAgentConfig(r.out, "printed");
   EXPECT_EQ(printed.planner.settings.population, 12);
-  EXPECT_EQ(printed.planner.settings.clearance_margin_m, AgentConfig{}.planner.settings.clearance_margin_m);
+  EXPECT_EQ(printed.planner.settings.clearance_margin_m,
+            AgentConfig{}.planner.settings.clearance_margin_m);
   EXPECT_EQ(AgentConfigToYaml(printed), r.out) << "the printed configuration does not load back";
   for (const char* section : {"robot:", "sensors:", "world:", "goal:", "timing:", "planner:",
                               "control:", "behaviour:", "watchdog:"}) {

@@ -125,7 +125,7 @@ class Sprayer {
         pe::sensor_frame_t g = f;
         g.tick = f.tick - 3;
         g.utime = f.utime - 3 * (f.utime / f.tick);  // that tick's own time (ticks here are > 3)
-        g.x = f.x + 0.5;  // a valid pose, but never processed: stale
+        g.x = f.x + 0.5;                             // a valid pose, but never processed: stale
         Publish(sensors, Encode(g));
         break;
       }
