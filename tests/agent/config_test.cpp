@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "common/input_error.hpp"
 #include "tests/support/process.hpp"
@@ -94,6 +96,43 @@ TEST(AgentConfig, EveryPlannerSettingIsReadWithItsRange) {
   }
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nplanner: {walk_probability: 0.9}"),
             "a.yaml: planner.walk_probability: value 0.9 is outside [0, 0.5]");
+}
+
+// Every setting the agent prints (--print-config) is documented in docs/DESIGN.md, as
+// `section.key` or, in a grouped row or the planner's table, as `key`: the docs cannot fall behind
+// a new setting.
+TEST(AgentConfig, EverySettingIsInTheDesignDocument) {
+  std::ifstream in(test::SourcePath("docs/DESIGN.md"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string doc = ss.str();
+  ASSERT_GT(doc.size(), 10000u);
+  AgentConfig c;
+  c.role = Role::kEvader;
+  c.robot_id = "E1";
+  c.goal = GoalConfig{};
+  std::istringstream yaml(AgentConfigToYaml(c));
+  std::string section;
+  int keys = 0;
+  for (std::string line; std::getline(yaml, line);) {
+    const std::size_t colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    if (line[0] != ' ') {
+      section = line.substr(0, colon);
+      if (colon + 1 < line.size()) {  // a top-level value, such as the seed
+        EXPECT_NE(doc.find("`" + section + "`"), std::string::npos) << section;
+      }
+      continue;
+    }
+    const std::size_t start = line.find_first_not_of(' ');
+    if (start != 2) continue;  // a key of a nested flow map is its parent's business
+    const std::string key = line.substr(start, colon - start);
+    ++keys;
+    EXPECT_TRUE(doc.find("`" + section + "." + key + "`") != std::string::npos ||
+                doc.find("`" + key + "`") != std::string::npos)
+        << section << "." << key << " is not in docs/DESIGN.md";
+  }
+  EXPECT_GT(keys, 60);
 }
 
 TEST(AgentConfig, BadFieldsAreNamed) {
