@@ -8,7 +8,6 @@
 #include <set>
 #include <sstream>
 
-#include "common/distance_transform.hpp"
 #include "common/input_error.hpp"
 #include "common/yaml_fields.hpp"
 
@@ -106,20 +105,44 @@ bool GoalMayBeReachable(const OccupancyGrid& grid, const TriangleShape& shape, c
                         const Vec2& goal, double radius_m) {
   const int w = grid.width();
   const int h = grid.height();
-  std::vector<std::uint8_t> site(static_cast<std::size_t>(w) * h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) site[grid.Index(x, y)] = grid.IsOccupied(x, y) ? 1 : 0;
-  }
-  const std::vector<float> clearance_cells = DistanceToSites(site, w, h);
-  // A cell's centre lies (d - 1/2) cells from the nearest obstacle's edge, and the disc's centre
-  // may be anywhere in the cell (up to half a diagonal from its centre).
+  // A cell's centre lies (d - 1/2) cells from the nearest obstacle's edge, d the distance between
+  // cell centres, and the disc's centre may be anywhere in the cell (up to half a diagonal from
+  // its centre): a free cell is closed when an obstacle cell lies closer than need_cells.
   const double need_cells = InscribedRadiusM(shape) / grid.resolution_m() + 0.5 - M_SQRT1_2;
-  const auto open = [&](int x, int y) {
-    return grid.InBounds(x, y) && clearance_cells[grid.Index(x, y)] >= need_cells;
-  };
+  // Closed cells: obstacles, and every cell within need_cells of an obstacle cell that borders free
+  // space (the nearest obstacle cell of a free cell always does). Stamping a disc round each
+  // boundary cell is far cheaper than a distance transform of the whole map.
+  std::vector<std::uint8_t> closed(static_cast<std::size_t>(w) * h, 0);
+  std::vector<std::pair<int, int>> disc;
+  const int reach = static_cast<int>(std::ceil(need_cells));
+  for (int dy = -reach; dy <= reach; ++dy) {
+    for (int dx = -reach; dx <= reach; ++dx) {
+      if (dx * dx + dy * dy < need_cells * need_cells) disc.emplace_back(dx, dy);
+    }
+  }
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      if (!grid.IsOccupied(x, y)) continue;
+      closed[grid.Index(x, y)] = 1;
+      bool borders_free = false;
+      for (int ny = y - 1; ny <= y + 1 && !borders_free; ++ny) {
+        for (int nx = x - 1; nx <= x + 1; ++nx) {
+          if (grid.InBounds(nx, ny) && !grid.IsOccupied(nx, ny)) {
+            borders_free = true;
+            break;
+          }
+        }
+      }
+      if (!borders_free) continue;
+      for (const auto& [dx, dy] : disc) {
+        if (grid.InBounds(x + dx, y + dy)) closed[grid.Index(x + dx, y + dy)] = 1;
+      }
+    }
+  }
+  const auto open = [&](int x, int y) { return grid.InBounds(x, y) && !closed[grid.Index(x, y)]; };
   const CellIndex start = grid.WorldToCell(from);
   if (!open(start.x, start.y)) return true;  // the start check speaks for a blocked start
-  std::vector<std::uint8_t> seen(site.size(), 0);
+  std::vector<std::uint8_t> seen(closed.size(), 0);
   std::vector<CellIndex> stack = {start};
   seen[grid.Index(start.x, start.y)] = 1;
   const double reach_m = radius_m + grid.resolution_m();
