@@ -196,6 +196,7 @@ AgentConfig FromView(const YamlView& root) {
     w.exit_after_silence_s =
         d.Double("exit_after_silence_s", kTiny, 86400.0, w.exit_after_silence_s);
     w.startup_timeout_s = d.Double("startup_timeout_s", kTiny, 86400.0, w.startup_timeout_s);
+    w.stop_on_silence = d.Bool("stop_on_silence", w.stop_on_silence);
   }
   root.RejectUnknownKeys();
   return c;
@@ -352,6 +353,7 @@ std::string AgentConfigToYaml(const AgentConfig& c) {
   out << YAML::Key << "frame_timeout_s" << YAML::Value << c.watchdog.frame_timeout_s;
   out << YAML::Key << "exit_after_silence_s" << YAML::Value << c.watchdog.exit_after_silence_s;
   out << YAML::Key << "startup_timeout_s" << YAML::Value << c.watchdog.startup_timeout_s;
+  out << YAML::Key << "stop_on_silence" << YAML::Value << c.watchdog.stop_on_silence;
   out << YAML::EndMap;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

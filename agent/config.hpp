@@ -210,6 +210,11 @@ struct WatchdogConfig {
   double frame_timeout_s = 0.5;
   double exit_after_silence_s = 10.0;
   double startup_timeout_s = 60.0;
+  // Command zero when frames stop for frame_timeout_s. The stop answers the last tick, so in
+  // lockstep, where the simulator may still be waiting for that tick's lost answer, it would be
+  // taken for the answer and change the episode; the launcher turns it off there (time does not
+  // move while the simulator waits, so nothing needs stopping).
+  bool stop_on_silence = true;
 };
 
 struct AgentConfig {

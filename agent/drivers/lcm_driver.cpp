@@ -208,7 +208,7 @@ int LcmDriver::Run(const std::function<bool()>& should_stop) {
     }
     const WatchdogAction action = watchdog_.Poll(MonotonicS());
     if (action == WatchdogAction::kStopMotors) {
-      Publish(fw_.StopCommand());
+      if (fw_.config().watchdog.stop_on_silence) Publish(fw_.StopCommand());
       if (!stop_reported_) {
         Info("no sensor frames for " + std::to_string(fw_.config().watchdog.frame_timeout_s) +
              " s: motors stopped");

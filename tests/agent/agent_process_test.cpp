@@ -161,6 +161,30 @@ TEST_F(AgentProcess, AnswersFramesResendsAndStopsWhenFramesStop) {
   EXPECT_EQ(listener_.motors.back().left, 0.0);
 }
 
+// With watchdog.stop_on_silence off (what the launcher writes for lockstep) frames that stop get
+// no zero command: a stop answers the last tick, and a lockstep simulator still waiting for that
+// tick's lost answer would take it for the answer.
+TEST_F(AgentProcess, NoStopOnSilenceWhenTurnedOff) {
+  config_.watchdog.stop_on_silence = false;
+  SaveAgentConfig(config_, config_file_);
+  test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
+                       config_file_, "--lcm-url", url_});
+  bool answered = false;
+  for (int i = 0; i < 100 && !answered; ++i) {
+    Send(0);
+    answered = PumpUntil([&] { return !listener_.motors.empty(); }, 100ms);
+  }
+  ASSERT_TRUE(answered) << agent.Stderr();
+  for (int tick = 1; tick <= 5; ++tick) ASSERT_TRUE(AnswerFor(tick)) << "tick " << tick;
+  // Frames stop for three frame timeouts: nothing is published.
+  const std::size_t seen = listener_.motors.size();
+  PumpUntil([] { return false; }, 1000ms);
+  EXPECT_EQ(listener_.motors.size(), seen);
+  EXPECT_NE(agent.Stderr().find("no sensor frames"), std::string::npos) << agent.Stderr();
+  EXPECT_TRUE(AnswerFor(6)) << "frames return: it answers again";
+  EXPECT_EQ(agent.Stop(3000ms), 0) << agent.Stderr();
+}
+
 TEST_F(AgentProcess, PublishesTelemetryWithCounters) {
   test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
                        config_file_, "--lcm-url", url_, "--quiet"});

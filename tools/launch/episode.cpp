@@ -64,10 +64,12 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
   fs::create_directories(result.work_dir);
   result.lcm_url = request.lcm_url.empty() ? FreshLcmUrl() : request.lcm_url;
 
+  // Lockstep: no stop on silence (watchdog.stop_on_silence), unless the caller says otherwise.
+  std::map<std::string, std::string> overrides = request.agent_overrides;
+  if (request.mode == "lockstep") overrides.emplace("watchdog.stop_on_silence", "false");
   const WrittenConfigs configs = [&] {
     try {
-      return WriteAgentConfigs(request.scenario_path, request.seed, request.agent_overrides,
-                               result.work_dir);
+      return WriteAgentConfigs(request.scenario_path, request.seed, overrides, result.work_dir);
     } catch (...) {
       // Bad input (exit 2) leaves no temporary folder behind.
       if (request.work_dir.empty()) {
