@@ -57,6 +57,12 @@ nlohmann::json EpisodeResult::Summary() const {
   return j;
 }
 
+std::map<std::string, std::string> OverridesForMode(std::map<std::string, std::string> overrides,
+                                                    const std::string& mode) {
+  if (mode == "lockstep") overrides.emplace("watchdog.stop_on_silence", "false");
+  return overrides;
+}
+
 EpisodeResult RunEpisode(const EpisodeRequest& request) {
   EpisodeResult result;
   const auto t0 = Clock::now();
@@ -64,9 +70,8 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
   fs::create_directories(result.work_dir);
   result.lcm_url = request.lcm_url.empty() ? FreshLcmUrl() : request.lcm_url;
 
-  // Lockstep: no stop on silence (watchdog.stop_on_silence), unless the caller says otherwise.
-  std::map<std::string, std::string> overrides = request.agent_overrides;
-  if (request.mode == "lockstep") overrides.emplace("watchdog.stop_on_silence", "false");
+  const std::map<std::string, std::string> overrides =
+      OverridesForMode(request.agent_overrides, request.mode);
   const WrittenConfigs configs = [&] {
     try {
       return WriteAgentConfigs(request.scenario_path, request.seed, overrides, result.work_dir);

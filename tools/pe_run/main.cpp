@@ -86,7 +86,8 @@ int main(int argc, char** argv) {
     if (!write_configs_dir.empty()) {
       std::filesystem::create_directories(write_configs_dir);
       const auto written = pe::launch::WriteAgentConfigs(
-          request.scenario_path, request.seed, request.agent_overrides, write_configs_dir);
+          request.scenario_path, request.seed,
+          pe::launch::OverridesForMode(request.agent_overrides, request.mode), write_configs_dir);
       for (const auto& a : written.agents) {
         std::cout << "pe_agent --role " << a.role << " --id " << a.id << " --config " << a.path
                   << "\n";
