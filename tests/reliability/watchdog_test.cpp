@@ -103,7 +103,9 @@ TEST(Watchdog, SimulatorStopsARobotWithin250msOfSimulatedTimeAfterItsLastCommand
 }
 
 TEST(Watchdog, AgentCommandsZeroWhenFramesStopAndAnswersAgainWhenTheyReturn) {
-  const AgentConfigs cfg = WriteConfigs(ArenaScenario(), "4", {"watchdog.frame_timeout_s=0.3"});
+  // The stop on silence is the real-time (robot) setting; configurations for lockstep turn it off.
+  const AgentConfigs cfg = WriteConfigs(
+      ArenaScenario(), "4", {"watchdog.frame_timeout_s=0.3", "watchdog.stop_on_silence=true"});
   const std::string url = UniqueLcmUrl();
   RawListener out(url, "MOTOR_E1");
   Process evader(AgentArgv("evader", "E1", cfg.evader_yaml, url));
