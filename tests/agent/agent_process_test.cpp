@@ -88,6 +88,15 @@ class AgentProcess : public ::testing::Test {
     return done();
   }
 
+  // The start-up handshake: tick 0 again and again until the agent (still starting) answers.
+  bool Handshake() {
+    for (int i = 0; i < 100; ++i) {
+      Send(0);
+      if (PumpUntil([&] { return !listener_.motors.empty(); }, 100ms)) return true;
+    }
+    return false;
+  }
+
   std::optional<pe::motor_command_t> AnswerFor(std::int64_t tick) {
     const std::size_t seen = listener_.motors.size();
     Send(tick);
@@ -106,13 +115,7 @@ class AgentProcess : public ::testing::Test {
 TEST_F(AgentProcess, AnswersFramesResendsAndStopsWhenFramesStop) {
   test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
                        config_file_, "--lcm-url", url_});
-  // Handshake: repeat tick 0 until the agent (still starting) answers.
-  bool answered = false;
-  for (int i = 0; i < 100 && !answered; ++i) {
-    Send(0);
-    answered = PumpUntil([&] { return !listener_.motors.empty(); }, 100ms);
-  }
-  ASSERT_TRUE(answered) << agent.Stderr();
+  ASSERT_TRUE(Handshake()) << agent.Stderr();
   EXPECT_EQ(listener_.motors.back().tick, 0);
   EXPECT_EQ(listener_.motors.back().nonce, 1234);
 
@@ -169,12 +172,7 @@ TEST_F(AgentProcess, NoStopOnSilenceWhenTurnedOff) {
   SaveAgentConfig(config_, config_file_);
   test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
                        config_file_, "--lcm-url", url_});
-  bool answered = false;
-  for (int i = 0; i < 100 && !answered; ++i) {
-    Send(0);
-    answered = PumpUntil([&] { return !listener_.motors.empty(); }, 100ms);
-  }
-  ASSERT_TRUE(answered) << agent.Stderr();
+  ASSERT_TRUE(Handshake()) << agent.Stderr();
   for (int tick = 1; tick <= 5; ++tick) ASSERT_TRUE(AnswerFor(tick)) << "tick " << tick;
   // Frames stop for three frame timeouts: nothing is published.
   const std::size_t seen = listener_.motors.size();
@@ -188,12 +186,7 @@ TEST_F(AgentProcess, NoStopOnSilenceWhenTurnedOff) {
 TEST_F(AgentProcess, PublishesTelemetryWithCounters) {
   test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
                        config_file_, "--lcm-url", url_, "--quiet"});
-  bool answered = false;
-  for (int i = 0; i < 100 && !answered; ++i) {
-    Send(0);
-    answered = PumpUntil([&] { return !listener_.motors.empty(); }, 100ms);
-  }
-  ASSERT_TRUE(answered) << agent.Stderr();
+  ASSERT_TRUE(Handshake()) << agent.Stderr();
   for (int tick = 1; tick <= 10; ++tick) ASSERT_TRUE(AnswerFor(tick));
   Send(5);  // stale
   for (int tick = 11; tick <= 13; ++tick) ASSERT_TRUE(AnswerFor(tick));
