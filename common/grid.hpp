@@ -69,6 +69,37 @@ class OccupancyGrid {
   std::vector<Cell> cells_;
 };
 
+// Cells (row-major, grid.Index) reachable from `from` in 4-connected steps through cells for which
+// open(x, y) holds (called only in bounds): 1 where reached; all 0 when `from` is out of bounds or
+// not open. stop(x, y) is asked of each reached cell and ends the fill early when true. Used for
+// "can the robot get there" checks over an inflated map.
+template <class Open, class Stop>
+std::vector<std::uint8_t> FloodFill4(const OccupancyGrid& grid, const CellIndex& from,
+                                     const Open& open, const Stop& stop) {
+  std::vector<std::uint8_t> seen(static_cast<std::size_t>(grid.width()) * grid.height(), 0);
+  if (!grid.InBounds(from.x, from.y) || !open(from.x, from.y)) return seen;
+  std::vector<CellIndex> stack = {from};
+  seen[grid.Index(from.x, from.y)] = 1;
+  while (!stack.empty()) {
+    const CellIndex c = stack.back();
+    stack.pop_back();
+    if (stop(c.x, c.y)) break;
+    const CellIndex next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
+    for (const CellIndex& n : next) {
+      if (!grid.InBounds(n.x, n.y) || seen[grid.Index(n.x, n.y)] || !open(n.x, n.y)) continue;
+      seen[grid.Index(n.x, n.y)] = 1;
+      stack.push_back(n);
+    }
+  }
+  return seen;
+}
+
+template <class Open>
+std::vector<std::uint8_t> FloodFill4(const OccupancyGrid& grid, const CellIndex& from,
+                                     const Open& open) {
+  return FloodFill4(grid, from, open, [](int, int) { return false; });
+}
+
 // Amanatides & Woo's walk over unit cells: the cells a ray passes through, in order, 4-connected
 // (at an exact corner it steps in y first), so that a one-pixel diagonal line of cells cannot be
 // crossed without visiting one of its cells. Coordinates are in cells.

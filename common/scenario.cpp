@@ -139,28 +139,16 @@ bool GoalMayBeReachable(const OccupancyGrid& grid, const TriangleShape& shape, c
       }
     }
   }
-  const auto open = [&](int x, int y) { return grid.InBounds(x, y) && !closed[grid.Index(x, y)]; };
   const CellIndex start = grid.WorldToCell(from);
-  if (!open(start.x, start.y)) return true;  // the start check speaks for a blocked start
-  std::vector<std::uint8_t> seen(closed.size(), 0);
-  std::vector<CellIndex> stack = {start};
-  seen[grid.Index(start.x, start.y)] = 1;
-  const double reach_m = radius_m + grid.resolution_m();
-  while (!stack.empty()) {
-    const CellIndex c = stack.back();
-    stack.pop_back();
-    if ((grid.CellCenter(c) - goal).norm() <= reach_m) return true;
-    const int dx[4] = {1, -1, 0, 0};
-    const int dy[4] = {0, 0, 1, -1};
-    for (int k = 0; k < 4; ++k) {
-      const int x = c.x + dx[k];
-      const int y = c.y + dy[k];
-      if (!open(x, y) || seen[grid.Index(x, y)]) continue;
-      seen[grid.Index(x, y)] = 1;
-      stack.push_back({x, y});
-    }
+  if (!grid.InBounds(start.x, start.y) || closed[grid.Index(start.x, start.y)]) {
+    return true;  // the start check speaks for a blocked start
   }
-  return false;
+  const double reach_m = radius_m + grid.resolution_m();
+  bool arrived = false;
+  FloodFill4(
+      grid, start, [&](int x, int y) { return !closed[grid.Index(x, y)]; },
+      [&](int x, int y) { return arrived = (grid.CellCenter(x, y) - goal).norm() <= reach_m; });
+  return arrived;
 }
 
 }  // namespace

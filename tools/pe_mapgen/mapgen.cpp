@@ -236,22 +236,7 @@ class InflatedMap {
 
   // Per cell (row-major, grid.Index): 1 where the centroid can go from `from`, 4-connected.
   std::vector<std::uint8_t> Reachable(const Vec2& from) const {
-    std::vector<std::uint8_t> seen(grid_.cells().size(), 0);
-    const CellIndex s = grid_.WorldToCell(from);
-    if (!grid_.InBounds(s) || Blocked(s.x, s.y)) return seen;
-    std::deque<CellIndex> q{s};
-    seen[grid_.Index(s.x, s.y)] = 1;
-    while (!q.empty()) {
-      const CellIndex c = q.front();
-      q.pop_front();
-      const CellIndex next[4] = {{c.x + 1, c.y}, {c.x - 1, c.y}, {c.x, c.y + 1}, {c.x, c.y - 1}};
-      for (const CellIndex& nb : next) {
-        if (!grid_.InBounds(nb) || Blocked(nb.x, nb.y) || seen[grid_.Index(nb.x, nb.y)]) continue;
-        seen[grid_.Index(nb.x, nb.y)] = 1;
-        q.push_back(nb);
-      }
-    }
-    return seen;
+    return FloodFill4(grid_, grid_.WorldToCell(from), [&](int x, int y) { return !Blocked(x, y); });
   }
 
   // Shortest centroid path (cells, from `from` to `to`; empty when there is none): 8-connected
