@@ -2,10 +2,11 @@
 
 #include <unistd.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
+
+#include "tools/launch/lcm_port.hpp"
 
 namespace pe::test {
 
@@ -51,11 +52,7 @@ RunResult Run(std::vector<std::string> argv, std::chrono::milliseconds timeout) 
   return r;
 }
 
-std::string UniqueLcmUrl() {
-  static std::atomic<int> counter{0};
-  const int port = 20000 + static_cast<int>((getpid() * 13 + counter++ * 7919) % 40000);
-  return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
-}
+std::string UniqueLcmUrl() { return launch::FreshLcmUrl(); }
 
 std::string BinPath(const std::string& command) { return std::string(PE_BIN_DIR) + "/" + command; }
 std::string SourcePath(const std::string& relative) {

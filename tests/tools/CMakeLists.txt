@@ -21,3 +21,6 @@ add_dependencies(test_bench_chase pe_bench_chase pe_sim pe_agent)
 # cmake -DPE_LCM_JAVA=ON without what it needs: a named warning and a usable build folder.
 pe_add_gtest(test_build_options java_option_test.cpp LIBS pe_test_support LABELS integration)
 target_compile_definitions(test_build_options PRIVATE PE_CMAKE_COMMAND="${CMAKE_COMMAND}")
+
+# Ports for episodes' LCM URLs: outside the ephemeral range, free, never repeated in a process.
+pe_add_gtest(test_lcm_port lcm_port_test.cpp LIBS pe_launch pe_test_support)

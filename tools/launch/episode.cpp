@@ -6,11 +6,11 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
-#include <random>
 #include <thread>
 
 #include "tools/launch/agent_configs.hpp"
 #include "tools/launch/child_process.hpp"
+#include "tools/launch/lcm_port.hpp"
 
 namespace pe::launch {
 namespace {
@@ -34,12 +34,6 @@ std::string Tail(const std::string& text, std::size_t max_chars = 600) {
 }
 
 }  // namespace
-
-std::string FreshLcmUrl() {
-  std::random_device rd;
-  std::uniform_int_distribution<int> port(20000, 59999);
-  return "udpm://239.255.76.67:" + std::to_string(port(rd)) + "?ttl=0";
-}
 
 nlohmann::json EpisodeResult::Summary() const {
   nlohmann::json j;

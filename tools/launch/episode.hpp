@@ -51,9 +51,6 @@ struct EpisodeResult {
   nlohmann::json Summary() const;
 };
 
-// A fresh LCM URL: a random port in [20000, 60000), ttl=0.
-std::string FreshLcmUrl();
-
 // The agents' setting overrides for a clock mode: in lockstep the watchdog's stop on silence is
 // off (watchdog.stop_on_silence: a stop answers the last tick, and a simulator still waiting for
 // that tick's lost answer would take it for the answer), unless the overrides set it already.

@@ -19,6 +19,7 @@
 #include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/launch/episode.hpp"
+#include "tools/launch/lcm_port.hpp"
 #include "tools/pe_soak/proc_scan.hpp"
 
 namespace {

@@ -1,0 +1,36 @@
+#pragma once
+// Ports for the LCM URLs of episodes and of tests that start processes. LCM's receive socket
+// binds the URL's port with SO_REUSEADDR, so every process of one episode can share it; but every
+// LCM process also holds a send socket on an ephemeral port that the kernel picks, without
+// SO_REUSEADDR, and no receive socket can bind a port that such a socket holds ("bind: Address
+// already in use": the episode fails at start). So episode ports come from outside the kernel's
+// ephemeral range, one process's ports never repeat, and a port some socket holds is skipped.
+
+#include <string>
+
+namespace pe::launch {
+
+struct PortRange {
+  int lo = 0;  // inclusive
+  int hi = 0;  // inclusive
+  int size() const { return hi >= lo ? hi - lo + 1 : 0; }
+  bool Contains(int port) const { return port >= lo && port <= hi; }
+};
+
+// The kernel's ephemeral port range, read from `path` (Linux: two numbers); Linux's default,
+// 32768-60999, when the file is missing or unreadable.
+PortRange EphemeralPorts(const std::string& path = "/proc/sys/net/ipv4/ip_local_port_range");
+
+// Ports an episode may use: the larger part of [20000, 65535] outside `ephemeral`; all of
+// [20000, 65535] when the ephemeral range leaves less than 1000 ports there.
+PortRange EpisodePorts(const PortRange& ephemeral);
+
+// True when no socket on this machine holds UDP `port` on any address (a bind without
+// SO_REUSEADDR succeeds).
+bool UdpPortFree(int port);
+
+// A fresh LCM URL, udpm://239.255.76.67:PORT?ttl=0: PORT from EpisodePorts(EphemeralPorts()),
+// free when chosen, and not handed out before by this process (until the range wraps).
+std::string FreshLcmUrl();
+
+}  // namespace pe::launch
