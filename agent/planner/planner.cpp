@@ -405,10 +405,50 @@ void Planner::MaybeSeedRoute() {
   ConsiderBest(slot);
 }
 
+void Planner::EscapeStartTurn() {
+  if (settings_.start_escape_m <= 0.0) return;
+  const Path& best = population_[best_];
+  if (!best.collides || best.first_blocked_turn != 0) return;
+  // The robot cannot turn onto the best path where it stands (a pocket, or a wall close beside
+  // it). The operators never move knot 0, so only a knot that happened to land on the line of the
+  // robot's heading (a spot it can reach without turning, and turn at) got it out; until then it
+  // spun on the spot. Each spot ahead, and behind as a reversed first segment, from which the
+  // robot can turn onto the rest of the path is tried; the best of them joins if it beats the path.
+  ++stats_.start_escapes_tried;
+  const Vec2 p0 = start_.position();
+  const Vec2 ahead(std::cos(start_.theta), std::sin(start_.theta));
+  Path trial;
+  Path found;
+  bool have = false;
+  const double step = settings_.start_escape_step_m;
+  const double reverse_m = std::min(settings_.start_escape_m, settings_.max_reverse_m);
+  const int spots = static_cast<int>(std::floor(settings_.start_escape_m / step + 1e-9));
+  for (int k = 1; k <= spots; ++k) {
+    const double d = k * step;
+    for (const double s : {d, -d}) {
+      if (s < 0.0 && -s > reverse_m + 1e-9) continue;
+      const Vec2 p = p0 + s * ahead;
+      if (p != ctx_.Clamp(p)) continue;
+      trial = best;
+      if (!InsertAt(trial, 1, p, settings_.max_knots)) return;
+      evaluator_.Evaluate(trial, start_.theta, evaluation_);
+      if (trial.first_blocked_turn == 0 || (trial.first_blocked_segment == 0)) continue;
+      if (!have || Better(trial, found)) found = trial;
+      have = true;
+    }
+  }
+  if (!have || !Better(found, best)) return;
+  const int slot = Worst();
+  Store(slot, found, PathSignature(found));
+  ++stats_.start_escapes;
+  ConsiderBest(slot);
+}
+
 void Planner::RunCycles(const OccupancyGrid& belief, int cycles) {
   if (!has_start_ || !has_goal_) return;
   Prepare(belief);
   MaybeSeedRoute();
+  EscapeStartTurn();
   for (int i = 0; i < cycles; ++i) Cycle();
 }
 
@@ -416,6 +456,7 @@ void Planner::RunUntil(const OccupancyGrid& belief, const std::function<bool()>&
   if (!has_start_ || !has_goal_) return;
   Prepare(belief);
   MaybeSeedRoute();
+  EscapeStartTurn();
   while (!out_of_time()) {
     for (int i = 0; i < 8; ++i) Cycle();
   }

@@ -48,6 +48,8 @@ struct PlannerStats {
   std::uint64_t route_searches = 0;             // grid routes looked for (no feasible path held)
   std::uint64_t routes_seeded = 0;              // of those, routes that joined the population
   std::uint64_t route_cells_expanded = 0;       // the searches' cost: A* cells expanded
+  std::uint64_t start_escapes_tried = 0;        // best path blocked at the robot's own turn
+  std::uint64_t start_escapes = 0;              // of those, a spot on the heading line joined
   std::array<std::uint64_t, kOpCount> op_uses{};
   std::array<std::uint64_t, kOpCount> op_improvements{};  // child better than its parent
   std::array<double, kOpCount> op_probability{};
@@ -117,6 +119,9 @@ class Planner {
   void ConsiderBest(int candidate);
   void Reevaluate();
   void MaybeSeedRoute();
+  // When the robot cannot turn onto the best path where it stands: a copy with a new knot 1 on
+  // the line of its heading (ahead, or behind as a reversed segment) joins if it gets out.
+  void EscapeStartTurn();
   // Where the child goes (an index), or -1 to drop it.
   int ReplacementFor(const Path& child, const Signature& sig);
   void Store(int slot, const Path& path, const Signature& sig);

@@ -39,6 +39,8 @@ const DoubleField kDoubleFields[] = {
     {"switch_heading_rad", &PlannerSettings::switch_heading_rad, 0.0, kPi},
     {"switch_margin_m", &PlannerSettings::switch_margin_m, 0.0, 100.0},
     {"max_reverse_m", &PlannerSettings::max_reverse_m, 0.0, 5.0},
+    {"start_escape_m", &PlannerSettings::start_escape_m, 0.0, 5.0},
+    {"start_escape_step_m", &PlannerSettings::start_escape_step_m, 0.01, 1.0},
 };
 
 }  // namespace

@@ -57,6 +57,11 @@ struct PlannerSettings {
   // A first segment up to this long may be driven backwards when the robot cannot turn onto it
   // where it stands (the way back out of a pocket too narrow to turn in) [m], [0, 5]; 0: never.
   double max_reverse_m = 1.0;
+  // When the robot cannot turn onto the best path where it stands, spots on the line of its
+  // heading up to this far (ahead, and behind up to max_reverse_m) are tried as a new first knot,
+  // every start_escape_step_m [m], [0, 5]; 0: never.
+  double start_escape_m = 1.0;
+  double start_escape_step_m = 0.05;  // [0.01, 1] [m]
 };
 
 // Every field with its name (the YAML key) and range: the one table that loading, printing and

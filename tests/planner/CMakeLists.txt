@@ -1,5 +1,5 @@
 pe_add_gtest(test_planner clearance_map_test.cpp footprint_test.cpp evaluation_test.cpp
-  operators_test.cpp planner_test.cpp flee_term_test.cpp start_footprint_test.cpp grid_route_test.cpp LIBS pe_planner)
+  operators_test.cpp planner_test.cpp flee_term_test.cpp start_footprint_test.cpp grid_route_test.cpp start_escape_test.cpp LIBS pe_planner)
 
 # Speed: planning cycles per second (Google Benchmark), built into bin/.
 if(PE_BUILD_BENCHMARKS)
