@@ -1,14 +1,12 @@
 #include "tools/launch/lcm_port.hpp"
 
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <cstdlib>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 namespace pe::launch {
 namespace {
@@ -36,15 +34,23 @@ PortRange EpisodePorts(const PortRange& ephemeral) {
 }
 
 bool UdpPortFree(int port) {
-  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
-  if (fd < 0) return true;  // cannot tell; the episode reports a failed bind clearly
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_addr.s_addr = htonl(INADDR_ANY);
-  addr.sin_port = htons(static_cast<std::uint16_t>(port));
-  const bool ok = bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) == 0;
-  close(fd);
-  return ok;
+  // The kernel's socket tables, not a probe bind: a probe holds the port for a moment without
+  // SO_REUSEADDR, and an episode of another process binding it just then failed to start.
+  for (const char* table : {"/proc/net/udp", "/proc/net/udp6"}) {
+    std::ifstream in(table);
+    std::string line;
+    std::getline(in, line);  // header
+    while (std::getline(in, line)) {
+      // "  sl: local_address rem_address ...", the local address as HEXADDR:HEXPORT.
+      std::istringstream fields(line);
+      std::string slot, local;
+      if (!(fields >> slot >> local)) continue;
+      const std::size_t colon = local.rfind(':');
+      if (colon == std::string::npos) continue;
+      if (std::strtol(local.c_str() + colon + 1, nullptr, 16) == port) return false;
+    }
+  }
+  return true;
 }
 
 std::string FreshLcmUrl() {

@@ -25,8 +25,8 @@ PortRange EphemeralPorts(const std::string& path = "/proc/sys/net/ipv4/ip_local_
 // [20000, 65535] when the ephemeral range leaves less than 1000 ports there.
 PortRange EpisodePorts(const PortRange& ephemeral);
 
-// True when no socket on this machine holds UDP `port` on any address (a bind without
-// SO_REUSEADDR succeeds).
+// True when no socket of this network namespace holds UDP `port` (IPv4 or IPv6), by the kernel's
+// tables in /proc/net; true when they cannot be read.
 bool UdpPortFree(int port);
 
 // A fresh LCM URL, udpm://239.255.76.67:PORT?ttl=0: PORT from EpisodePorts(EphemeralPorts()),
