@@ -64,6 +64,7 @@ class Firmware {
   // Zero wheels, stamped with the last answered frame (the watchdog's stop command).
   MotorCommand StopCommand() const;
   void CountUndecodable() { gate_.CountUndecodable(); }
+  void CountSuperseded() { gate_.CountSuperseded(); }
 
   // True once per due telemetry record / belief snapshot.
   bool TakeTelemetryDue();

@@ -54,6 +54,7 @@ class FrameGate {
   FrameVerdict Admit(const SensorFrame& frame, std::string* why = nullptr);
   // A payload that could not even be decoded.
   void CountUndecodable() { ++counters_.rejected; }
+  void CountSuperseded() { ++counters_.superseded; }
 
   const FrameCounters& counters() const { return counters_; }
   bool latched() const { return latched_; }

@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own)");
   app.add_option("--summary-out", summary_out, "write the run's JSON summary here at exit");
   app.add_flag("--quiet", quiet, "no informational lines on stderr");
+  int test_delay_ms = 0;
+  app.add_option("--test-deliberate-delay-ms", test_delay_ms,
+                 "test hook: each deliberation takes at least this long [ms]")
+      ->check(CLI::Range(0, 10000));
   app.add_flag("--print-config", print_config,
                "print every setting of --config as it would run (defaults filled in), as YAML "
                "that loads back, and exit");
@@ -92,7 +96,7 @@ int main(int argc, char** argv) {
     }
     InstallSignalHandlers();
     Firmware firmware(config, policy, policy ? FirmwareParts{} : MakeFirmwareParts(config));
-    LcmDriver driver(firmware, {lcm_url, quiet});
+    LcmDriver driver(firmware, {lcm_url, quiet, test_delay_ms});
     const int code = driver.Run([] { return g_stop != 0; });
     if (!summary_out.empty()) WriteSummary(firmware, summary_out);
     return code;

@@ -68,6 +68,9 @@ struct FrameCounters {
   std::int64_t foreign = 0;   // another episode's nonce
   std::int64_t repeated = 0;  // resends answered from the cache
   std::int64_t stale = 0;     // ticks older than the last answered
+  // Frames a newer frame replaced in the receive queue before they were served (real time, an
+  // agent slower than a tick): never answered, so that the answer is always to the newest frame.
+  std::int64_t superseded = 0;
 };
 
 struct AgentState {

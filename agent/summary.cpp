@@ -58,11 +58,8 @@ std::string SummaryJson(const Firmware& fw) {
   for (const auto& [from_s, to_s] : motion.holds()) holds.push_back({from_s, to_s});
   j["holds_s"] = holds;
   const FrameCounters& c = fw.counters();
-  j["frames"] = {{"accepted", c.accepted},
-                 {"rejected", c.rejected},
-                 {"foreign", c.foreign},
-                 {"repeated", c.repeated},
-                 {"stale", c.stale}};
+  j["frames"] = {{"accepted", c.accepted}, {"rejected", c.rejected}, {"foreign", c.foreign},
+                 {"repeated", c.repeated}, {"stale", c.stale},       {"superseded", c.superseded}};
   // Wall-clock figures of each task (status only: they vary from run to run).
   nlohmann::ordered_json tasks = nlohmann::ordered_json::array();
   for (const TaskStatus& t : fw.task_status()) {

@@ -7,8 +7,10 @@
 #include <pe/sensor_frame_t.hpp>
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <iostream>
+#include <thread>
 
 #include "agent/scheduler.hpp"
 #include "common/input_error.hpp"
@@ -86,29 +88,45 @@ void LcmDriver::OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   pe::sensor_frame_t msg;
   SensorFrame frame;
   std::string why;
-  Firmware::Answer answer;
   if (DecodeUntrusted(msg, rbuf->data, static_cast<int>(rbuf->data_size)) < 0) {
     fw_.CountUndecodable();
-    why = "payload does not decode as sensor_frame_t (truncated, or built from other .lcm files)";
-  } else if (!ToFrame(msg, frame, why)) {
-    fw_.CountUndecodable();
-  } else {
-    answer = fw_.Handle(frame);
-    why = answer.why;
+    ReportIgnored("rejected",
+                  "payload does not decode as sensor_frame_t (truncated, or built from other "
+                  ".lcm files)");
+    return;
   }
+  if (!ToFrame(msg, frame, why)) {
+    fw_.CountUndecodable();
+    ReportIgnored("rejected", why);
+    return;
+  }
+  if (pending_) fw_.CountSuperseded();
+  pending_ = std::move(frame);
+}
+
+void LcmDriver::ReportIgnored(const std::string& verdict, const std::string& why) {
+  if (rejections_reported_ >= kMaxRejectionReports) return;
+  ++rejections_reported_;
+  std::cerr << "pe_agent " << fw_.config().robot_id << ": ignored a frame (" << verdict
+            << "): " << why << "\n";
+}
+
+void LcmDriver::Serve(const SensorFrame& frame) {
+  const Firmware::Answer answer = fw_.Handle(frame);
   if (answer.command) {
     if (watchdog_.OnFrame(MonotonicS())) Info("sensor frames resumed");
     stop_reported_ = false;
     Publish(*answer.command);
-  } else if (rejections_reported_ < kMaxRejectionReports) {
-    ++rejections_reported_;
-    std::cerr << "pe_agent " << fw_.config().robot_id << ": ignored a frame ("
-              << VerdictName(answer.verdict) << "): " << why << "\n";
+  } else {
+    ReportIgnored(VerdictName(answer.verdict), answer.why);
   }
   if (answer.verdict == FrameVerdict::kAccept) {
     // The command is out: map, behaviour and planner now run while the simulator (or the robot)
     // executes it, instead of delaying it.
     fw_.Deliberate();
+    if (options_.test_deliberate_delay_ms > 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(options_.test_deliberate_delay_ms));
+    }
     if (fw_.TakeTelemetryDue()) PublishTelemetry();
     if (fw_.TakeBeliefDue()) PublishBelief();
   }
@@ -199,12 +217,22 @@ int LcmDriver::Run(const std::function<bool()>& should_stop) {
        (options_.lcm_url.empty() ? std::string() : " at " + options_.lcm_url));
   int code = 0;
   while (!should_stop()) {
-    if (lcm_->handleTimeout(kPollMs) < 0) {
+    int got = lcm_->handleTimeout(kPollMs);
+    // Drain what has queued up (frames that came while the last one was served) so that the
+    // answer is to the newest frame: an agent slower than a tick otherwise answered older and
+    // older frames. In lockstep one frame waits at a time, so nothing changes there.
+    while (got > 0) got = lcm_->handleTimeout(0);
+    if (got < 0) {
       // A signal interrupts the wait: not a failure.
       if (errno == EINTR || should_stop()) continue;
       std::cerr << "pe_agent " << fw_.config().robot_id << ": LCM failed while receiving\n";
       code = 1;
       break;
+    }
+    if (pending_) {
+      const SensorFrame frame = std::move(*pending_);
+      pending_.reset();
+      Serve(frame);
     }
     const WatchdogAction action = watchdog_.Poll(MonotonicS());
     if (action == WatchdogAction::kStopMotors) {
@@ -223,7 +251,8 @@ int LcmDriver::Run(const std::function<bool()>& should_stop) {
   const FrameCounters& c = fw_.counters();
   Info("frames accepted " + std::to_string(c.accepted) + ", repeated " +
        std::to_string(c.repeated) + ", stale " + std::to_string(c.stale) + ", foreign " +
-       std::to_string(c.foreign) + ", rejected " + std::to_string(c.rejected));
+       std::to_string(c.foreign) + ", rejected " + std::to_string(c.rejected) + ", superseded " +
+       std::to_string(c.superseded));
   return code;
 }
 

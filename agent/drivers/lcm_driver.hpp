@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "agent/firmware.hpp"
@@ -21,6 +22,8 @@ namespace pe::agent {
 struct DriverOptions {
   std::string lcm_url;  // empty: LCM's default
   bool quiet = false;   // no informational lines on stderr (errors still show)
+  // Test hook: each deliberation takes at least this long (an agent slower than a tick).
+  int test_deliberate_delay_ms = 0;
 };
 
 class LcmDriver {
@@ -37,7 +40,11 @@ class LcmDriver {
   int Run(const std::function<bool()>& should_stop);
 
  private:
+  // Decodes a frame into pending_ (replacing, and counting, one not served yet).
   void OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
+  // Answers the pending frame, then deliberates on it.
+  void Serve(const SensorFrame& frame);
+  void ReportIgnored(const std::string& verdict, const std::string& why);
   void Publish(const MotorCommand& cmd);
   void PublishTelemetry();
   void PublishBelief();
@@ -52,6 +59,7 @@ class LcmDriver {
   std::string belief_channel_;
   std::int64_t rejections_reported_ = 0;
   bool stop_reported_ = false;
+  std::optional<SensorFrame> pending_;
 };
 
 }  // namespace pe::agent

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <fstream>
 #include <lcm/lcm-cpp.hpp>
+#include <nlohmann/json.hpp>
 #include <pe/agent_telemetry_t.hpp>
 #include <pe/motor_command_t.hpp>
 #include <pe/sensor_frame_t.hpp>
@@ -200,6 +201,34 @@ TEST_F(AgentProcess, PublishesTelemetryWithCounters) {
   EXPECT_EQ(t.frames_accepted, 13);
   EXPECT_EQ(t.num_tasks, static_cast<int16_t>(t.task_names.size()));
   EXPECT_EQ(agent.Stop(3000ms), 0);
+}
+
+// Real time, an agent slower than a tick: frames queue up while it deliberates. It answers the
+// newest and counts the others as superseded, instead of answering older and older frames.
+TEST_F(AgentProcess, ASlowAgentAnswersTheNewestFrameAndCountsTheOthers) {
+  const std::string summary = test::TempDir() + "/summary.json";
+  test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
+                       config_file_, "--lcm-url", url_, "--summary-out", summary,
+                       "--test-deliberate-delay-ms", "800"});
+  ASSERT_TRUE(Handshake()) << agent.Stderr();
+  // The agent now deliberates on tick 0 for 0.8 s; ticks 1-10 arrive meanwhile.
+  const std::size_t seen = listener_.motors.size();
+  for (int tick = 1; tick <= 10; ++tick) Send(tick);
+  ASSERT_TRUE(PumpUntil(
+      [&] { return !listener_.motors.empty() && listener_.motors.back().tick == 10; }, 3000ms))
+      << "no answer for the newest frame within 3 s (answering them in order takes 8 s)\n"
+      << agent.Stderr();
+  int older = 0;
+  for (std::size_t i = seen; i < listener_.motors.size(); ++i) {
+    older += listener_.motors[i].tick >= 1 && listener_.motors[i].tick <= 9;
+  }
+  EXPECT_LE(older, 1) << "frames 1-9 answered one by one";
+  EXPECT_EQ(agent.Stop(5000ms), 0) << agent.Stderr();
+  std::ifstream in(summary);
+  ASSERT_TRUE(in) << summary;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_GE(j["frames"]["superseded"].get<int>(), 8) << j["frames"].dump();
+  EXPECT_NE(agent.Stderr().find("superseded"), std::string::npos) << agent.Stderr();
 }
 
 TEST(AgentCommandLine, BadInputExitsWithTwoAndNamesIt) {
