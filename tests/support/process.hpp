@@ -48,8 +48,8 @@ struct RunResult {
 RunResult Run(std::vector<std::string> argv,
               std::chrono::milliseconds timeout = std::chrono::seconds(30));
 
-// An LCM URL no other running test uses: its own UDP port (from the process id and a counter),
-// ttl=0 so that nothing leaves the machine.
+// An LCM URL no other running test uses: launch::FreshLcmUrl (a free port outside the ephemeral
+// range, never twice in this process), ttl=0 so that nothing leaves the machine.
 std::string UniqueLcmUrl();
 
 // Path of a built command in the build tree's bin/ folder.

@@ -24,3 +24,7 @@ target_compile_definitions(test_build_options PRIVATE PE_CMAKE_COMMAND="${CMAKE_
 
 # Ports for episodes' LCM URLs: outside the ephemeral range, free, never repeated in a process.
 pe_add_gtest(test_lcm_port lcm_port_test.cpp LIBS pe_launch pe_test_support)
+
+# The agents' configurations follow the clock mode (OverridesForMode and pe_run --write-configs).
+pe_add_gtest(test_launch_modes launch_modes_test.cpp LIBS pe_launch pe_test_support)
+add_dependencies(test_launch_modes pe_run)

@@ -54,6 +54,9 @@ nlohmann::json EpisodeResult::Summary() const {
 std::map<std::string, std::string> OverridesForMode(std::map<std::string, std::string> overrides,
                                                     const std::string& mode) {
   if (mode == "lockstep") overrides.emplace("watchdog.stop_on_silence", "false");
+  // Real time: the planner plans for its wall-time budget (planner.time_budget_ms) each tick, so
+  // that a slow machine still answers in time; a cycle count is for reproducible lockstep.
+  if (mode == "realtime") overrides.emplace("planner.budget", "time");
   return overrides;
 }
 

@@ -53,7 +53,8 @@ struct EpisodeResult {
 
 // The agents' setting overrides for a clock mode: in lockstep the watchdog's stop on silence is
 // off (watchdog.stop_on_silence: a stop answers the last tick, and a simulator still waiting for
-// that tick's lost answer would take it for the answer), unless the overrides set it already.
+// that tick's lost answer would take it for the answer); in real time the planner runs on its
+// wall-time budget (planner.budget: time). Overrides already set win.
 std::map<std::string, std::string> OverridesForMode(std::map<std::string, std::string> overrides,
                                                     const std::string& mode);
 
