@@ -10,7 +10,6 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
   std::vector<pe::sensor_frame_t> frames(nu);
   std::vector<WheelCommand> latest(nu);
   std::vector<std::int64_t> latest_tick(nu, -1);
-  std::vector<std::int64_t> received_utime(nu, -1);  // simulated time of reception, -1: never
   std::vector<WheelCommand> applied(nu);
 
   link.bus().SetCommandHandler([&](int robot, const pe::motor_command_t* msg) {
@@ -23,14 +22,13 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
     }
     latest[r] = *cmd;
     latest_tick[r] = msg->tick;
-    received_utime[r] = sim.utime();
     link.CountAccepted();
   });
 
   const double wall_tick_s = sim.world().scenario().tick_s() / settings.speed;
   const auto period =
       std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wall_tick_s));
-  const auto watchdog_us = static_cast<std::int64_t>(settings.watchdog_s * 1e6);
+  const double tick_s = sim.world().scenario().tick_s();
   TickReporter reporter;
   Clock::time_point next = Clock::now();
   bool stop = false;
@@ -48,7 +46,11 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
     }
     if (stop) break;
     for (std::size_t r = 0; r < nu; ++r) {
-      const bool fresh = received_utime[r] >= 0 && sim.utime() - received_utime[r] < watchdog_us;
+      // The age of what the command answers, not of its arrival: an agent that answers old frames
+      // steers from where the robot was, and a robot driven so must stop as a silent one does.
+      const bool fresh =
+          latest_tick[r] >= 0 &&
+          static_cast<double>(sim.tick() - latest_tick[r]) * tick_s < settings.watchdog_s;
       applied[r] = fresh ? latest[r] : WheelCommand{};
     }
     sim.Step(applied);

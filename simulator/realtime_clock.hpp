@@ -1,8 +1,8 @@
 #pragma once
 // Real time (docs/DESIGN.md section 4): steps on the wall clock, `speed` simulated seconds per wall
-// second, with the latest command of each robot. The motor watchdog is keyed to simulated time: a
-// robot whose last command arrived more than `watchdog_s` of simulated time ago (or never) stands
-// still.
+// second, with the latest command of each robot. The motor watchdog is keyed to the age of the tick
+// a command answers: a robot whose latest command answers a frame more than `watchdog_s` of
+// simulated time old (or that has none) stands still, however recently the command arrived.
 
 #include "simulator/link.hpp"
 

@@ -7,6 +7,7 @@
 #include <random>
 
 #include "simulator/lockstep_clock.hpp"
+#include "simulator/realtime_clock.hpp"
 #include "tests/simulator/test_world.hpp"
 
 namespace pe::sim {
@@ -136,6 +137,38 @@ TEST(LockstepClock, SilentRobotAbortsNamingIt) {
   EXPECT_NE(sim.state().reason.find("E1"), std::string::npos) << sim.state().reason;
   EXPECT_EQ(sim.state().reason.find("P1"), std::string::npos) << sim.state().reason;
   EXPECT_EQ(sim.tick(), 3);
+}
+
+
+// Real time: an agent that answers frames 10 ticks (0.5 s) old steers from where its robot was.
+// Its commands arrive every tick, but the watchdog (0.25 s) keys on the age of the tick a command
+// answers, so that robot stands still as a silent one does; the robot answered at once drives.
+TEST(RealtimeClock, CommandsAnsweringOldFramesAreNotApplied) {
+  const OccupancyGrid grid = test::FreeGrid();
+  Scenario s = ShortScenario();
+  s.time_limit_s = 1.0;
+  Simulation sim(s, grid, 5);
+  std::vector<pe::sensor_frame_t> history;  // robot 0's frames
+  ScriptedBus bus([&](int robot, const pe::sensor_frame_t& f) {
+    if (robot == 1) return std::vector<pe::motor_command_t>{Answer(f, 1, 1)};
+    history.push_back(f);
+    if (history.size() <= 10) return std::vector<pe::motor_command_t>{};
+    return std::vector<pe::motor_command_t>{Answer(history[history.size() - 11], 1, 1)};
+  });
+  Link link(bus, 5, {}, 1);
+  const Pose2 start0 = sim.world().robot(0).pose;
+  const Pose2 start1 = sim.world().robot(1).pose;
+  RealtimeSettings settings;
+  settings.speed = 20.0;  // 1 s simulated in 0.05 s
+  RunRealtime(sim, link, settings);
+  ASSERT_EQ(sim.state().outcome, Outcome::kTimeout);
+  const auto moved = [&](int r, const Pose2& from) {
+    const Pose2& p = sim.world().robot(r).pose;
+    return std::hypot(p.x - from.x, p.y - from.y);
+  };
+  EXPECT_GT(link.counters().commands_received, 20);  // robot 0's late answers did arrive
+  EXPECT_LT(moved(0, start0), 1e-9);
+  EXPECT_GT(moved(1, start1), 0.3);
 }
 
 }  // namespace
