@@ -65,6 +65,8 @@ class Firmware {
   MotorCommand StopCommand() const;
   void CountUndecodable() { gate_.CountUndecodable(); }
   void CountSuperseded() { gate_.CountSuperseded(); }
+  // What Handle would make of the frame now, without counting or running anything.
+  FrameVerdict Classify(const SensorFrame& frame) const { return gate_.Classify(frame); }
 
   // True once per due telemetry record / belief snapshot.
   bool TakeTelemetryDue();

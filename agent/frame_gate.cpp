@@ -95,6 +95,16 @@ std::string ValidateFrame(const SensorFrame& f, const std::string& robot_id, int
 FrameGate::FrameGate(std::string robot_id, int expected_rays, FrameLimits limits)
     : robot_id_(std::move(robot_id)), expected_rays_(expected_rays), limits_(limits) {}
 
+FrameVerdict FrameGate::Classify(const SensorFrame& frame) const {
+  if (!ValidateFrame(frame, robot_id_, expected_rays_, limits_).empty()) {
+    return FrameVerdict::kMalformed;
+  }
+  if (latched_ && frame.nonce != nonce_) return FrameVerdict::kForeign;
+  if (latched_ && frame.tick == last_tick_) return FrameVerdict::kResend;
+  if (latched_ && frame.tick < last_tick_) return FrameVerdict::kStale;
+  return FrameVerdict::kAccept;
+}
+
 FrameVerdict FrameGate::Admit(const SensorFrame& frame, std::string* why) {
   std::string reason = ValidateFrame(frame, robot_id_, expected_rays_, limits_);
   FrameVerdict v = FrameVerdict::kAccept;

@@ -52,6 +52,8 @@ class FrameGate {
   // Classifies and counts the frame; an accepted frame becomes the last answered tick (and
   // latches the nonce if it is the first). `why` receives the reason of a rejection.
   FrameVerdict Admit(const SensorFrame& frame, std::string* why = nullptr);
+  // What Admit would say now, without counting or latching anything.
+  FrameVerdict Classify(const SensorFrame& frame) const;
   // A payload that could not even be decoded.
   void CountUndecodable() { ++counters_.rejected; }
   void CountSuperseded() { ++counters_.superseded; }

@@ -100,7 +100,33 @@ void LcmDriver::OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     ReportIgnored("rejected", why);
     return;
   }
-  if (pending_) fw_.CountSuperseded();
+  // Only a new tick of this episode waits to be superseded. Anything else (a resend, a stale,
+  // foreign or malformed frame) is served at once, so that it is answered or counted as before
+  // and can never push a good frame out of the queue.
+  if (fw_.Classify(frame) != FrameVerdict::kAccept) {
+    Serve(frame);
+    return;
+  }
+  if (pending_ && pending_->nonce != frame.nonce) {
+    // Before the episode's nonce is latched: the first frame decides, as it always did.
+    const SensorFrame first = std::move(*pending_);
+    pending_.reset();
+    Serve(first);
+    for (; pending_copies_ > 0; --pending_copies_) Serve(first);
+    if (fw_.Classify(frame) != FrameVerdict::kAccept) {
+      Serve(frame);
+      return;
+    }
+  }
+  if (pending_ && frame.tick == pending_->tick) {
+    ++pending_copies_;  // a resend of the waiting frame (the same tick of the same episode)
+    return;
+  }
+  if (pending_) {
+    fw_.CountSuperseded();
+    if (frame.tick < pending_->tick) return;  // out of order: the newer one stays
+    pending_copies_ = 0;
+  }
   pending_ = std::move(frame);
 }
 
@@ -233,6 +259,8 @@ int LcmDriver::Run(const std::function<bool()>& should_stop) {
       const SensorFrame frame = std::move(*pending_);
       pending_.reset();
       Serve(frame);
+      // Copies of it that came while it waited are resends: answered from the cache, as ever.
+      for (; pending_copies_ > 0; --pending_copies_) Serve(frame);
     }
     const WatchdogAction action = watchdog_.Poll(MonotonicS());
     if (action == WatchdogAction::kStopMotors) {

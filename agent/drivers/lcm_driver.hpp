@@ -40,7 +40,8 @@ class LcmDriver {
   int Run(const std::function<bool()>& should_stop);
 
  private:
-  // Decodes a frame into pending_ (replacing, and counting, one not served yet).
+  // Decodes a frame: a new tick waits in pending_ (replacing, and counting, one not served yet);
+  // anything else is served at once.
   void OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
   // Answers the pending frame, then deliberates on it.
   void Serve(const SensorFrame& frame);
@@ -60,6 +61,7 @@ class LcmDriver {
   std::int64_t rejections_reported_ = 0;
   bool stop_reported_ = false;
   std::optional<SensorFrame> pending_;
+  int pending_copies_ = 0;  // resends of pending_ that came while it waited
 };
 
 }  // namespace pe::agent

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <pe/agent_telemetry_t.hpp>
@@ -148,7 +149,10 @@ TEST(BadMessages, JunkOnTheBusIsRejectedOrClampedCountedAndTheEpisodeEndsNormall
   RawListener tools(url, "EPISODE|TELEMETRY_E1");
   ASSERT_TRUE(tools.good());
   Process pursuer(AgentArgv("pursuer", "P1", cfg.pursuer_yaml, url));
-  Process evader(AgentArgv("evader", "E1", cfg.evader_yaml, url));
+  const std::string evader_summary = TempDir() + "/summary_E1.json";
+  std::vector<std::string> evader_argv = AgentArgv("evader", "E1", cfg.evader_yaml, url);
+  evader_argv.insert(evader_argv.end(), {"--summary-out", evader_summary});
+  Process evader(evader_argv);
   Sprayer sprayer(url, "E1");
   Process sim({BinPath("pe_sim"), ArenaScenario(), "--mode", "lockstep", "--seed", "4", "--lcm-url",
                url, "--quiet"});
@@ -179,7 +183,13 @@ TEST(BadMessages, JunkOnTheBusIsRejectedOrClampedCountedAndTheEpisodeEndsNormall
   // Copies the sprayer publishes can themselves be lost on a loaded machine: most, not all.
   EXPECT_GE(t.frames_repeated, blocks / 2);
   EXPECT_GE(t.frames_stale, blocks / 2);
-  EXPECT_GE(t.frames_accepted, t.tick);
+  // Every tick accepted, or passed over for a newer one: the sprayer's forged answers sometimes
+  // let the simulator move on before the agent answered, and the agent then answers the newest.
+  std::ifstream summary_in(evader_summary);
+  ASSERT_TRUE(summary_in) << evader_summary;
+  const nlohmann::json frames = nlohmann::json::parse(summary_in)["frames"];
+  EXPECT_GE(frames["accepted"].get<long>() + frames["superseded"].get<long>(), t.tick)
+      << frames.dump();
   const auto episodes = tools.Decoded<pe::episode_status_t>("EPISODE");
   ASSERT_FALSE(episodes.empty());
   EXPECT_GT(episodes.back().commands_rejected, 0);
