@@ -15,9 +15,7 @@ using test::kRes;
 // up the outside (about 9 m), a detour the evolutionary operators do not find.
 OccupancyGrid DeadEnd(bool closed_below) {
   OccupancyGrid g = test::FreeMap(200);
-  test::FillBox(g, 1.40, 0.6, 1.50, 4.1);  // left wall
-  test::FillBox(g, 2.50, 0.6, 2.60, 4.1);  // right wall
-  test::FillBox(g, 1.40, 4.0, 2.60, 4.1);  // closed top
+  test::FillDeadEnd(g, 1.50, 2.50, 0.6, 4.1);
   if (closed_below) test::FillBox(g, 1.40, 0.6, 2.60, 0.7);
   return g;
 }

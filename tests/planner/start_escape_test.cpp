@@ -15,9 +15,7 @@ namespace {
 // across) from y = 2 m up to a closed top at y = 3.5 m, open below.
 OccupancyGrid Corridor() {
   OccupancyGrid g = test::FreeMap(200);
-  test::FillBox(g, 1.70, 2.00, 1.80, 3.50);  // left wall
-  test::FillBox(g, 2.30, 2.00, 2.40, 3.50);  // right wall
-  test::FillBox(g, 1.70, 3.40, 2.40, 3.50);  // closed top
+  test::FillDeadEnd(g, 1.80, 2.30, 2.00, 3.50);
   return g;
 }
 

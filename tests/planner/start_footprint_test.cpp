@@ -95,9 +95,7 @@ namespace {
 OccupancyGrid NarrowDeadEnd() {
   OccupancyGrid g = test::FreeMap(200);
   const double half = 10.0 * kRes;
-  test::FillBox(g, 2.0 - half - 0.1, 1.0, 2.0 - half - kRes, 1.9);
-  test::FillBox(g, 2.0 + half + kRes, 1.0, 2.0 + half + 0.1, 1.9);
-  test::FillBox(g, 2.0 - half - 0.1, 1.8, 2.0 + half + 0.1, 1.9);
+  test::FillDeadEnd(g, 2.0 - half - kRes, 2.0 + half + kRes, 1.0, 1.9, 0.1 - kRes, 0.1);
   return g;
 }
 

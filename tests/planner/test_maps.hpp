@@ -25,6 +25,15 @@ inline void FillBox(OccupancyGrid& g, double x0, double y0, double x1, double y1
   }
 }
 
+// A dead-end corridor: walls side_m thick either side of [lo_x_m, hi_x_m] from y_open_m up to
+// y_top_m, closed at the top by a wall top_m thick, open below.
+inline void FillDeadEnd(OccupancyGrid& g, double lo_x_m, double hi_x_m, double y_open_m,
+                        double y_top_m, double side_m = 0.1, double top_m = 0.1) {
+  FillBox(g, lo_x_m - side_m, y_open_m, lo_x_m, y_top_m);                  // left wall
+  FillBox(g, hi_x_m, y_open_m, hi_x_m + side_m, y_top_m);                  // right wall
+  FillBox(g, lo_x_m - side_m, y_top_m - top_m, hi_x_m + side_m, y_top_m);  // closed top
+}
+
 // A planner for the paper's robot with the agent's 5 cm margin, started at `start` (knot 0) and
 // heading for `goal`.
 inline Planner PlannerFor(PlannerSettings settings, const Pose2& start, const Vec2& goal,

@@ -139,7 +139,6 @@ TEST(LockstepClock, SilentRobotAbortsNamingIt) {
   EXPECT_EQ(sim.tick(), 3);
 }
 
-
 // Real time: an agent that answers frames 10 ticks (0.5 s) old steers from where its robot was.
 // Its commands arrive every tick, but the watchdog (0.25 s) keys on the age of the tick a command
 // answers, so that robot stands still as a silent one does; the robot answered at once drives.
