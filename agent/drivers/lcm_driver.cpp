@@ -109,10 +109,7 @@ void LcmDriver::OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string&) {
   }
   if (pending_ && pending_->nonce != frame.nonce) {
     // Before the episode's nonce is latched: the first frame decides, as it always did.
-    const SensorFrame first = std::move(*pending_);
-    pending_.reset();
-    Serve(first);
-    for (; pending_copies_ > 0; --pending_copies_) Serve(first);
+    ServePending();
     if (fw_.Classify(frame) != FrameVerdict::kAccept) {
       Serve(frame);
       return;
@@ -123,8 +120,11 @@ void LcmDriver::OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string&) {
     return;
   }
   if (pending_) {
-    fw_.CountSuperseded();
-    if (frame.tick < pending_->tick) return;  // out of order: the newer one stays
+    if (frame.tick < pending_->tick) {  // out of order: the newer one stays
+      fw_.CountSuperseded();
+      return;
+    }
+    for (int i = 0; i <= pending_copies_; ++i) fw_.CountSuperseded();  // it and its copies
     pending_copies_ = 0;
   }
   pending_ = std::move(frame);
@@ -135,6 +135,14 @@ void LcmDriver::ReportIgnored(const std::string& verdict, const std::string& why
   ++rejections_reported_;
   std::cerr << "pe_agent " << fw_.config().robot_id << ": ignored a frame (" << verdict
             << "): " << why << "\n";
+}
+
+void LcmDriver::ServePending() {
+  const SensorFrame frame = std::move(*pending_);
+  pending_.reset();
+  Serve(frame);
+  // Copies of it that came while it waited are resends: answered from the cache, as ever.
+  for (; pending_copies_ > 0; --pending_copies_) Serve(frame);
 }
 
 void LcmDriver::Serve(const SensorFrame& frame) {
@@ -255,13 +263,7 @@ int LcmDriver::Run(const std::function<bool()>& should_stop) {
       code = 1;
       break;
     }
-    if (pending_) {
-      const SensorFrame frame = std::move(*pending_);
-      pending_.reset();
-      Serve(frame);
-      // Copies of it that came while it waited are resends: answered from the cache, as ever.
-      for (; pending_copies_ > 0; --pending_copies_) Serve(frame);
-    }
+    if (pending_) ServePending();
     const WatchdogAction action = watchdog_.Poll(MonotonicS());
     if (action == WatchdogAction::kStopMotors) {
       if (fw_.config().watchdog.stop_on_silence) Publish(fw_.StopCommand());

@@ -43,8 +43,10 @@ class LcmDriver {
   // Decodes a frame: a new tick waits in pending_ (replacing, and counting, one not served yet);
   // anything else is served at once.
   void OnSensors(const lcm::ReceiveBuffer* rbuf, const std::string& channel);
-  // Answers the pending frame, then deliberates on it.
+  // Answers a frame (or counts it), then deliberates on it if it was a new tick.
   void Serve(const SensorFrame& frame);
+  // Serves pending_ and then its copies (resends, answered from the cache).
+  void ServePending();
   void ReportIgnored(const std::string& verdict, const std::string& why);
   void Publish(const MotorCommand& cmd);
   void PublishTelemetry();
