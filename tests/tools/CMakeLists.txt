@@ -28,3 +28,8 @@ pe_add_gtest(test_lcm_port lcm_port_test.cpp LIBS pe_launch pe_test_support)
 # The agents' configurations follow the clock mode (OverridesForMode and pe_run --write-configs).
 pe_add_gtest(test_launch_modes launch_modes_test.cpp LIBS pe_launch pe_test_support)
 add_dependencies(test_launch_modes pe_run)
+
+# The README's example picture is what its commands draw (tools/rebaseline.sh redraws it).
+pe_add_gtest(test_readme_example readme_example_test.cpp
+  LIBS pe_test_support opencv::core opencv::imgcodecs LABELS integration TIMEOUT 600)
+add_dependencies(test_readme_example pe_run pe_view pe_sim pe_agent)
