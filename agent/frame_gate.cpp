@@ -106,27 +106,31 @@ FrameVerdict FrameGate::Classify(const SensorFrame& frame) const {
 }
 
 FrameVerdict FrameGate::Admit(const SensorFrame& frame, std::string* why) {
-  std::string reason = ValidateFrame(frame, robot_id_, expected_rays_, limits_);
-  FrameVerdict v = FrameVerdict::kAccept;
-  if (!reason.empty()) {
-    v = FrameVerdict::kMalformed;
-    ++counters_.rejected;
-  } else if (latched_ && frame.nonce != nonce_) {
-    v = FrameVerdict::kForeign;
-    ++counters_.foreign;
-    reason = "nonce " + std::to_string(frame.nonce) + " is not this episode's";
-  } else if (latched_ && frame.tick == last_tick_) {
-    v = FrameVerdict::kResend;
-    ++counters_.repeated;
-  } else if (latched_ && frame.tick < last_tick_) {
-    v = FrameVerdict::kStale;
-    ++counters_.stale;
-    reason = "tick " + std::to_string(frame.tick) + " is older than " + std::to_string(last_tick_);
-  } else {
-    latched_ = true;
-    nonce_ = frame.nonce;
-    last_tick_ = frame.tick;
-    ++counters_.accepted;
+  const FrameVerdict v = Classify(frame);
+  std::string reason;
+  switch (v) {
+    case FrameVerdict::kMalformed:
+      reason = ValidateFrame(frame, robot_id_, expected_rays_, limits_);
+      ++counters_.rejected;
+      break;
+    case FrameVerdict::kForeign:
+      reason = "nonce " + std::to_string(frame.nonce) + " is not this episode's";
+      ++counters_.foreign;
+      break;
+    case FrameVerdict::kResend:
+      ++counters_.repeated;
+      break;
+    case FrameVerdict::kStale:
+      reason =
+          "tick " + std::to_string(frame.tick) + " is older than " + std::to_string(last_tick_);
+      ++counters_.stale;
+      break;
+    case FrameVerdict::kAccept:
+      latched_ = true;
+      nonce_ = frame.nonce;
+      last_tick_ = frame.tick;
+      ++counters_.accepted;
+      break;
   }
   if (why) *why = reason;
   return v;

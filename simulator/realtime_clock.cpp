@@ -25,10 +25,9 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
     link.CountAccepted();
   });
 
-  const double wall_tick_s = sim.world().scenario().tick_s() / settings.speed;
-  const auto period =
-      std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(wall_tick_s));
   const double tick_s = sim.world().scenario().tick_s();
+  const auto period = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(tick_s / settings.speed));
   TickReporter reporter;
   Clock::time_point next = Clock::now();
   bool stop = false;
