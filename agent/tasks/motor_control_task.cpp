@@ -122,7 +122,7 @@ void MotorControlTask::Run(AgentState& state) {
     const Vec2 d = state.path->knots[1] - state.path->knots[0];
     const double heading = std::atan2(d.y(), d.x());
     if (have_path_heading_ && std::abs(WrapAngle(heading - path_heading_rad_)) > kTurnedRoundRad) {
-      stuck_.Restart(state.now_s);
+      stuck_.Restart(state.pose.position());
     }
     path_heading_rad_ = heading;
     have_path_heading_ = true;

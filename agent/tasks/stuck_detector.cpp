@@ -5,9 +5,10 @@ namespace pe::agent {
 StuckDetector::StuckDetector(double window_s, double distance_m)
     : window_s_(window_s), distance_m_(distance_m) {}
 
-void StuckDetector::Restart(double now_s) {
-  if (now_s - restarted_s_ < window_s_) return;
-  restarted_s_ = now_s;
+void StuckDetector::Restart(const Vec2& position) {
+  if (restarted_ && (position - restarted_at_).norm() < distance_m_) return;
+  restarted_ = true;
+  restarted_at_ = position;
   history_.clear();
   stuck_ = false;
 }

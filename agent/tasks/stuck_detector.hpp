@@ -16,11 +16,12 @@ class StuckDetector {
   // the history. Returns the stuck level.
   bool Update(double now_s, const Vec2& position, bool trying_to_move);
   bool stuck() const { return stuck_; }
-  // The robot set off the other way (its plan turned round: a dead end found ahead). The window
-  // starts again from here, at most once per window: a U-turn is progress, not being stuck (it
-  // fired the detector when the robot had driven into a pocket for a second before seeing it
-  // closed), while a plan that keeps turning round is still found stuck within two windows.
-  void Restart(double now_s);
+  // The robot at `position` set off the other way (its plan turned round: a dead end found ahead,
+  // or a new goal behind it). The window starts again from here when the robot has moved at least
+  // `distance_m` since the last restart: a U-turn after progress is a new attempt, not being
+  // stuck, while a plan that keeps turning round on the spot is still found stuck within a window
+  // of its first restart.
+  void Restart(const Vec2& position);
 
  private:
   struct Sample {
@@ -31,7 +32,8 @@ class StuckDetector {
   double distance_m_;
   std::deque<Sample> history_;
   bool stuck_ = false;
-  double restarted_s_ = -1e300;
+  bool restarted_ = false;
+  Vec2 restarted_at_ = Vec2::Zero();
 };
 
 }  // namespace pe::agent

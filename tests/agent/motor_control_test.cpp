@@ -175,31 +175,72 @@ TEST(MotorControl, ADeclaredHoldStandsStill) {
 namespace pe::agent {
 namespace {
 
-// A U-turn (the plan turned round at a dead end) restarts the window once: driving 1 m into a
-// pocket and 1 m back out within 3 s is progress. A plan that keeps turning round is still found
-// stuck within two windows.
-TEST(StuckDetector, AUTurnRestartsTheWindowOncePerWindow) {
+// A U-turn (the plan turned round at a dead end) restarts the window: driving 1 m into a pocket
+// and 1 m back out within 3 s is progress. A plan that keeps turning round on the spot is still
+// found stuck within a window of its first restart.
+TEST(StuckDetector, AUTurnRestartsTheWindow) {
   StuckDetector d(3.0, 0.4572);
   const auto at = [](double t) {  // 0.6 m/s into the pocket for 1.5 s, then back out
     return Vec2(1.0 + 0.6 * (t <= 1.5 ? t : 3.0 - t), 1.0);
   };
   double t = 0.0;
   for (; t <= 1.5 + 1e-9; t += 0.05) d.Update(t, at(t), true);
-  d.Restart(t);
+  d.Restart(at(t));
   for (; t <= 3.1; t += 0.05) d.Update(t, at(t), true);
   EXPECT_FALSE(d.stuck()) << "the U-turn at 1.5 s started a new window";
   StuckDetector plain(3.0, 0.4572);
   for (double s = 0.0; s <= 3.1; s += 0.05) plain.Update(s, at(s), true);
   EXPECT_TRUE(plain.stuck()) << "without the restart the window spans the U-turn";
 
-  // Turning round every second while standing still: the second restart in a window is ignored.
+  // Turning round every second while standing still: restarts after the first are ignored.
   StuckDetector dither(3.0, 0.4572);
   bool fired = false;
+  double fired_s = 0.0;
   for (double s = 0.0; s <= 6.1 && !fired; s += 0.05) {
-    if (std::fmod(s + 1e-9, 1.0) < 0.05) dither.Restart(s);
+    if (std::fmod(s + 1e-9, 1.0) < 0.05) dither.Restart({1.0, 1.0});
     fired = dither.Update(s, {1.0, 1.0}, true);
+    fired_s = s;
   }
   EXPECT_TRUE(fired);
+  EXPECT_LE(fired_s, 3.0 + 1e-9);
+}
+
+// Exploring: into a pocket (U-turn at 1.5 s), 0.75 m back out, then a new goal behind (a second
+// U-turn at 2.75 s) and on the other way. Each turn follows real progress, so each starts a
+// window; counting the second one only once a window had passed fired the walk at 4.5 s.
+TEST(StuckDetector, UTurnsWithProgressBetweenAreEachANewAttempt) {
+  const auto at = [](double t) {
+    if (t <= 1.5) return Vec2(1.0 + 0.6 * t, 1.0);
+    if (t <= 2.75) return Vec2(1.9 - 0.6 * (t - 1.5), 1.0);
+    return Vec2(1.15 + 0.6 * (t - 2.75), 1.0);
+  };
+  StuckDetector d(3.0, 0.4572);
+  bool fired = false;
+  bool turned1 = false, turned2 = false;
+  for (double t = 0.0; t <= 6.0; t += 0.05) {
+    if (!turned1 && t >= 1.5 - 1e-9) {
+      d.Restart(at(t));
+      turned1 = true;
+    }
+    if (!turned2 && t >= 2.75 - 1e-9) {
+      d.Restart(at(t));
+      turned2 = true;
+    }
+    fired = fired || d.Update(t, at(t), true);
+  }
+  EXPECT_FALSE(fired);
+  // The same motion without the second restart: the window from 1.5 s to 4.5 s nets 0.3 m.
+  StuckDetector once(3.0, 0.4572);
+  bool once_fired = false;
+  bool restarted = false;
+  for (double t = 0.0; t <= 6.0; t += 0.05) {
+    if (!restarted && t >= 1.5 - 1e-9) {
+      once.Restart(at(t));
+      restarted = true;
+    }
+    once_fired = once_fired || once.Update(t, at(t), true);
+  }
+  EXPECT_TRUE(once_fired);
 }
 
 }  // namespace
