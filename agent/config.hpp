@@ -44,7 +44,7 @@
 //                                    from it (agent/planner/flee_term.hpp)
 //     unreachable_after_s: 3         best path colliding this long: goal unreachable, (0, 600]
 //   control:
-//     lookahead_m: 0.6096            pure-pursuit carrot distance [m], (0, 10]
+//     lookahead_m: 0.3048            pure-pursuit carrot distance [m], (0, 10]
 //     stuck_window_s: 3              stuck: moved less than stuck_distance_m in this window
 //     stuck_distance_m: 0.4572       (default: one robot length)
 //     random_walk_s: 3               how long a stuck robot walks at random, (0, 600]
@@ -197,7 +197,7 @@ struct BehaviourConfig {
 };
 
 struct ControlConfig {
-  double lookahead_m = 24.0 * kMetresPerInch;
+  double lookahead_m = 12.0 * kMetresPerInch;
   double stuck_window_s = 3.0;
   double stuck_distance_m = 18.0 * kMetresPerInch;
   double random_walk_s = 3.0;

@@ -245,3 +245,53 @@ TEST(StuckDetector, UTurnsWithProgressBetweenAreEachANewAttempt) {
 
 }  // namespace
 }  // namespace pe::agent
+
+namespace pe::agent {
+namespace {
+
+// A slot 0.4 m wide (the 12 in base fits with 5 cm to spare on each side) opening into a room, and
+// the planner's kind of path out of it: straight out to a knot just past the mouth, a turn in
+// place there, on at right angles. Pure pursuit aims one lookahead along the path: a carrot past
+// the knot starts the turn while the body is still in the slot.
+struct Slot {
+  OccupancyGrid grid{200, 200, 0.025, Vec2::Zero(), Cell::kOccupied};
+  std::vector<Vec2> path{{0.8, 1.0}, {1.6, 1.0}, {1.6, 3.0}};
+  Slot() {
+    for (int iy = 0; iy < grid.height(); ++iy) {
+      for (int ix = 0; ix < grid.width(); ++ix) {
+        const Vec2 q = grid.CellCenter(ix, iy);
+        const bool slot = q.x() > 0.3 && q.x() <= 1.4 && std::abs(q.y() - 1.0) < 0.2;
+        const bool room = q.x() > 1.4 && q.x() < 4.5 && q.y() > 0.2 && q.y() < 4.5;
+        if (slot || room) grid.Set(ix, iy, Cell::kFree);
+      }
+    }
+  }
+  // Drives the path by pure pursuit (exact arcs at 20 Hz); true when the robot got to the end
+  // without the body touching a wall.
+  bool Drive(double lookahead_m, const AgentConfig& c) const {
+    const DriveGeometry g{c.footprint.base_m, c.max_wheel_speed_mps};
+    Pose2 pose{path.front().x(), path.front().y(), 0.0};
+    constexpr double kDtS = 0.05;
+    for (int k = 0; k < 600; ++k) {
+      if ((pose.position() - path.back()).norm() < 0.1) return true;
+      const Twist t = PurePursuit(pose, path, lookahead_m, g);
+      const double mid = pose.theta + 0.5 * t.omega_rps * kDtS;
+      pose = {pose.x + t.v_mps * kDtS * std::cos(mid), pose.y + t.v_mps * kDtS * std::sin(mid),
+              WrapAngle(pose.theta + t.omega_rps * kDtS)};
+      if (TriangleHitsOccupied(grid, TriangleVertices(pose, c.footprint))) return false;
+    }
+    return false;
+  }
+};
+
+TEST(PurePursuit, TheDefaultLookaheadLeavesATightSlotWithoutTouchingItsWalls) {
+  const Slot slot;
+  for (const Role role : {Role::kPursuer, Role::kEvader}) {
+    const AgentConfig c = fake::TestConfig(role, role == Role::kPursuer ? "pursuer" : "evader");
+    EXPECT_TRUE(slot.Drive(c.control.lookahead_m, c)) << "lookahead " << c.control.lookahead_m;
+    EXPECT_FALSE(slot.Drive(24 * kIn, c)) << "the first default, 24 in, turned inside the slot";
+  }
+}
+
+}  // namespace
+}  // namespace pe::agent
