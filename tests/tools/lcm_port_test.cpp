@@ -79,9 +79,44 @@ TEST(LcmPort, FreshUrlsAreDistinctOutsideTheEphemeralRangeAndFree) {
     if (allowed.size() < 65536 - 20000) {
       EXPECT_FALSE(ephemeral.Contains(port)) << port;
     }
-    EXPECT_TRUE(UdpPortFree(port)) << port;
     EXPECT_TRUE(seen.insert(port).second) << "port " << port << " handed out twice";
   }
+}
+
+// From the moment it is handed out, a port shows as held to every other process choosing one,
+// while the episode's own LCM sockets (SO_REUSEADDR) still bind it.
+TEST(LcmPort, AFreshPortIsClaimedAndStillBindsForLcm) {
+  const std::string url = FreshLcmUrl();
+  const int port = PortOf(url);
+  EXPECT_FALSE(UdpPortFree(port)) << "port " << port << " looks free to another process";
+  const int fd = socket(AF_INET, SOCK_DGRAM, 0);
+  ASSERT_GE(fd, 0);
+  const int on = 1;
+  ASSERT_EQ(setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on), 0);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_ANY);
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  EXPECT_EQ(bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr), 0)
+      << "an LCM receive socket could not bind the claimed port " << port;
+  close(fd);
+}
+
+}  // namespace
+}  // namespace pe::launch
+
+namespace pe::launch {
+namespace {
+
+// A process running episode after episode holds no socket for the past ones.
+TEST(LcmPort, AReleasedUrlIsNoLongerClaimed) {
+  const std::string url = FreshLcmUrl();
+  const int port = PortOf(url);
+  ASSERT_FALSE(UdpPortFree(port));
+  ReleaseLcmUrl(url);
+  EXPECT_TRUE(UdpPortFree(port)) << "port " << port << " still held after its release";
+  ReleaseLcmUrl(url);  // twice, or a URL never claimed: nothing happens
+  ReleaseLcmUrl("udpm://239.255.76.67:1?ttl=0");
 }
 
 }  // namespace

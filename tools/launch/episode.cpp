@@ -66,6 +66,11 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
   result.work_dir = request.work_dir.empty() ? MakeTempDir() : request.work_dir;
   fs::create_directories(result.work_dir);
   result.lcm_url = request.lcm_url.empty() ? FreshLcmUrl() : request.lcm_url;
+  // The URL's port claim (FreshLcmUrl) is given up when the episode is over, however it ends.
+  struct ReleaseAtEnd {
+    std::string url;
+    ~ReleaseAtEnd() { ReleaseLcmUrl(url); }
+  } const release{result.lcm_url};
 
   const std::map<std::string, std::string> overrides =
       OverridesForMode(request.agent_overrides, request.mode);

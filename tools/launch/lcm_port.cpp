@@ -1,10 +1,16 @@
 #include "tools/launch/lcm_port.hpp"
 
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
 #include <cstdlib>
+#include <deque>
 #include <fstream>
+#include <mutex>
 #include <random>
 #include <sstream>
 
@@ -15,6 +21,53 @@ constexpr int kLowest = 20000;  // below: ports services often use
 constexpr int kHighest = 65535;
 constexpr int kMinPorts = 1000;
 constexpr int kTries = 200;
+// Claims kept at once: far more than the episodes one process runs in parallel, far fewer than
+// its file descriptors. Past it the oldest is given up first (its episode holds the port itself
+// by then).
+constexpr std::size_t kMaxClaims = 64;
+
+struct Claims {
+  std::mutex mu;
+  std::deque<std::pair<int, int>> held;  // (port, fd), oldest first
+};
+Claims& TheClaims() {
+  static Claims c;
+  return c;
+}
+
+int PortOfUrl(const std::string& url) {
+  const std::size_t colon = url.rfind(':');
+  if (colon == std::string::npos) return -1;
+  return static_cast<int>(std::strtol(url.c_str() + colon + 1, nullptr, 10));
+}
+
+// Holds UDP `port` with SO_REUSEADDR, as LCM's receive socket binds it, so that the port shows in
+// the kernel's tables from the moment it is handed out (another process's FreshLcmUrl then skips
+// it) and the episode's own sockets can still bind it. The claim joins no group and receives
+// nothing. A claim that cannot be made is not an error: the port is then only as safe as before.
+void Claim(int port) {
+  const int fd = socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return;
+  const int on = 1, off = 0, small = 1;
+  setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &on, sizeof on);
+  setsockopt(fd, IPPROTO_IP, IP_MULTICAST_ALL, &off, sizeof off);
+  setsockopt(fd, SOL_SOCKET, SO_RCVBUF, &small, sizeof small);
+  sockaddr_in addr{};
+  addr.sin_family = AF_INET;
+  addr.sin_addr.s_addr = htonl(INADDR_ANY);
+  addr.sin_port = htons(static_cast<std::uint16_t>(port));
+  if (bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
+    close(fd);
+    return;
+  }
+  Claims& c = TheClaims();
+  const std::lock_guard<std::mutex> lock(c.mu);
+  c.held.emplace_back(port, fd);
+  while (c.held.size() > kMaxClaims) {
+    close(c.held.front().second);
+    c.held.pop_front();
+  }
+}
 
 }  // namespace
 
@@ -64,7 +117,20 @@ std::string FreshLcmUrl() {
         range.lo + static_cast<int>(next.fetch_add(1) % static_cast<std::uint32_t>(range.size()));
     if (UdpPortFree(port)) break;
   }
+  Claim(port);
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
+}
+
+void ReleaseLcmUrl(const std::string& url) {
+  const int port = PortOfUrl(url);
+  Claims& c = TheClaims();
+  const std::lock_guard<std::mutex> lock(c.mu);
+  for (auto it = c.held.begin(); it != c.held.end(); ++it) {
+    if (it->first != port) continue;
+    close(it->second);
+    c.held.erase(it);
+    return;
+  }
 }
 
 }  // namespace pe::launch

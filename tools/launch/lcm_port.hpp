@@ -30,7 +30,14 @@ PortRange EpisodePorts(const PortRange& ephemeral);
 bool UdpPortFree(int port);
 
 // A fresh LCM URL, udpm://239.255.76.67:PORT?ttl=0: PORT from EpisodePorts(EphemeralPorts()),
-// free when chosen, and not handed out before by this process (until the range wraps).
+// free when chosen, and not handed out before by this process (until the range wraps). The port
+// is claimed at once (a socket with SO_REUSEADDR holds it, and the newest 64 claims are kept):
+// between the choice and the episode's processes binding it, another process choosing a port saw
+// it free, and two tests running side by side once shared one episode's bus.
 std::string FreshLcmUrl();
+
+// Gives up the claim FreshLcmUrl made for `url` (nothing when there is none): once the episode
+// is over, so that a process running episode after episode holds no socket for past ones.
+void ReleaseLcmUrl(const std::string& url);
 
 }  // namespace pe::launch
