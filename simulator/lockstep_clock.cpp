@@ -1,12 +1,15 @@
 #include "simulator/lockstep_clock.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 namespace pe::sim {
 
-void RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings) {
+LockstepTiming RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings) {
   using Clock = std::chrono::steady_clock;
+  const Clock::time_point entered = Clock::now();
+  std::optional<Clock::time_point> first_answered;
   const auto to_dur = [](double s) {
     return std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(s));
   };
@@ -84,11 +87,16 @@ void RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings) 
       sim.Abort("interrupted");
       break;
     }
+    if (!first_answered && pending == 0) first_answered = Clock::now();
     if (sim.state().over()) break;
     sim.Step(commands);
     reporter.AfterStep(sim, link);
   }
   link.bus().SetCommandHandler(nullptr);
+  const Clock::time_point end = Clock::now();
+  const Clock::time_point ticks_from = first_answered.value_or(end);
+  return {std::chrono::duration<double>(ticks_from - entered).count(),
+          std::chrono::duration<double>(end - ticks_from).count()};
 }
 
 }  // namespace pe::sim

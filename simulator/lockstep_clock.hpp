@@ -14,7 +14,15 @@ struct LockstepSettings {
   double startup_timeout_s = 30.0;
 };
 
+// Wall time of a lockstep run: its start-up (until every robot answered tick 0: processes that
+// come up, subscribe and load their maps) and the ticks after it, which the real-time factor of a
+// benchmark divides by.
+struct LockstepTiming {
+  double startup_wall_s = 0.0;
+  double ticks_wall_s = 0.0;
+};
+
 // Runs until the episode is over (or a stop is requested: aborted, "interrupted").
-void RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings);
+LockstepTiming RunLockstep(Simulation& sim, Link& link, const LockstepSettings& settings);
 
 }  // namespace pe::sim

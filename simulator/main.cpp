@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <random>
 #include <sstream>
 
@@ -119,12 +120,13 @@ int Run(const Options& opt, int stop_fd) {
               << nonce << ", LCM '" << opt.lcm_url << "'\n";
   }
 
+  std::optional<pe::sim::LockstepTiming> timing;
   if (opt.mode == "lockstep") {
     pe::sim::LockstepSettings s;
     s.resend_s = opt.resend_ms / 1000.0;
     s.silence_timeout_s = opt.silence_timeout_s;
     s.startup_timeout_s = opt.startup_timeout_s;
-    pe::sim::RunLockstep(sim, link, s);
+    timing = pe::sim::RunLockstep(sim, link, s);
   } else {
     pe::sim::RealtimeSettings s;
     s.speed = opt.speed;
@@ -150,7 +152,13 @@ int Run(const Options& opt, int stop_fd) {
     << ",\"frames_sent\":" << c.frames_sent << ",\"frames_resent\":" << c.frames_resent
     << ",\"commands_received\":" << c.commands_received
     << ",\"commands_rejected\":" << c.commands_rejected
-    << ",\"commands_clamped\":" << c.commands_clamped << "}";
+    << ",\"commands_clamped\":" << c.commands_clamped;
+  if (timing) {
+    // Lockstep: wall time until every robot answered tick 0, and of the ticks after it.
+    j << ",\"startup_wall_s\":" << timing->startup_wall_s
+      << ",\"ticks_wall_s\":" << timing->ticks_wall_s;
+  }
+  j << "}";
   std::cout << j.str() << std::endl;
   return sim.state().outcome == pe::sim::Outcome::kAborted ? kExitAborted : 0;
 }

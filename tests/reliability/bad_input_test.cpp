@@ -139,6 +139,8 @@ std::vector<Row> Rows() {
       {"pe_bench_lockstep", {"@missing"}, "@missing"},
       {"pe_bench_lockstep", {"@arena", "--episodes", "0"}, "--episodes"},
       {"pe_bench_lockstep", {"@arena", "--first-seed", "x"}, "--first-seed"},
+      {"pe_bench_lockstep", {"@arena", "--pursuer-policy", "fly"}, "--pursuer-policy"},
+      {"pe_bench_lockstep", {"@arena", "--baseline-bin", "@missing"}, "--baseline-bin"},
       // pe_mapgen
       {"pe_mapgen", {}, "--out"},
       {"pe_mapgen", {"--out", "@nodir"}, "@nodir"},

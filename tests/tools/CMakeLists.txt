@@ -33,3 +33,10 @@ add_dependencies(test_launch_modes pe_run)
 pe_add_gtest(test_readme_example readme_example_test.cpp
   LIBS pe_test_support opencv::core opencv::imgcodecs LABELS integration TIMEOUT 600)
 add_dependencies(test_readme_example pe_run pe_view pe_sim pe_agent)
+
+# pe_bench_lockstep: rtf over the ticks with start-up apart, CPU and context switches per tick,
+# scripted policies, and a baseline build alternating with this one (--baseline-bin).
+pe_add_gtest(test_bench_lockstep bench_lockstep_test.cpp
+  LIBS pe_test_support nlohmann_json::nlohmann_json
+  LABELS integration TIMEOUT 600)
+add_dependencies(test_bench_lockstep pe_bench_lockstep pe_sim pe_agent)

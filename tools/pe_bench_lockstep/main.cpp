@@ -1,16 +1,30 @@
 // pe_bench_lockstep [SCENARIO] [--episodes N]: plays whole lockstep episodes with all three
-// processes over LCM and prints, per episode and as a last JSON line, the real-time factor
-// (simulated seconds per wall second) and the tick round trip (wall time per lockstep tick: frames
-// out, both agents' tasks, commands back, physics), medians over the episodes.
+// processes over LCM and prints, per episode and as a last JSON line (medians over the episodes):
+//   rtf                 simulated seconds after the first frame over the wall time of those ticks
+//                       (pe_sim's ticks_wall_s); start-up is reported on its own
+//   rtf_whole           simulated seconds over the launcher's whole episode wall time
+//   startup_s           launcher wall time not spent in ticks (processes up, first frame answered)
+//   tick_rtt_us         wall time per tick (frames out, both agents' tasks, commands back, physics)
+//   cpu_ms_per_tick     CPU (user + system) of every process of the episode, per tick, from the
+//                       children's rusage (wait4)
+//   ctx_switches_per_tick  voluntary + involuntary context switches of those processes, per tick
+// With --baseline-bin DIR, another build's pe_bench_lockstep (for example the parent commit's)
+// plays the same seeds, one episode each, alternating with this build's, and both are printed
+// with the ratio of this build's rtf to the baseline's.
+
+#include <sys/resource.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <vector>
 
 #include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
+#include "tools/launch/child_process.hpp"
 #include "tools/launch/episode.hpp"
 
 namespace {
@@ -22,6 +36,110 @@ double Median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+double LoadAverage() {
+  double load[1] = {0.0};
+  return getloadavg(load, 1) == 1 ? load[0] : -1.0;
+}
+
+struct ChildUsage {
+  double cpu_s = 0.0;
+  double switches = 0.0;
+};
+
+ChildUsage Children() {
+  rusage u{};
+  getrusage(RUSAGE_CHILDREN, &u);
+  const auto secs = [](const timeval& t) { return t.tv_sec + 1e-6 * t.tv_usec; };
+  return {secs(u.ru_utime) + secs(u.ru_stime), static_cast<double>(u.ru_nvcsw + u.ru_nivcsw)};
+}
+
+// One build's figures, episode by episode.
+struct Series {
+  std::vector<double> rtf, rtf_whole, startup_s, rtt_us, cpu_ms, switches;
+  int failed = 0;
+
+  void Add(const nlohmann::json& e) {
+    rtf.push_back(e.value("rtf", 0.0));
+    rtf_whole.push_back(e.value("rtf_whole", e.value("rtf", 0.0)));
+    if (e.contains("startup_s")) startup_s.push_back(e["startup_s"].get<double>());
+    rtt_us.push_back(e.value("tick_rtt_us", 0.0));
+    if (e.contains("cpu_ms_per_tick")) cpu_ms.push_back(e["cpu_ms_per_tick"].get<double>());
+    if (e.contains("ctx_switches_per_tick")) {
+      switches.push_back(e["ctx_switches_per_tick"].get<double>());
+    }
+  }
+  nlohmann::json Medians() const {
+    nlohmann::json j;
+    j["rtf"] = Median(rtf);
+    j["rtf_whole"] = Median(rtf_whole);
+    j["tick_rtt_us"] = Median(rtt_us);
+    if (!startup_s.empty()) j["startup_s"] = Median(startup_s);
+    if (!cpu_ms.empty()) j["cpu_ms_per_tick"] = Median(cpu_ms);
+    if (!switches.empty()) j["ctx_switches_per_tick"] = Median(switches);
+    j["failed"] = failed;
+    return j;
+  }
+};
+
+// One episode of this build: its figures, or nullopt when it failed.
+std::optional<nlohmann::json> RunOne(const pe::launch::EpisodeRequest& request) {
+  const ChildUsage before = Children();
+  const pe::launch::EpisodeResult r = pe::launch::RunEpisode(request);
+  const ChildUsage after = Children();
+  if (!r.finished || r.outcome == "aborted") {
+    std::cerr << "episode seed " << r.seed
+              << " failed: " << (r.finished ? r.sim.value("reason", "") : r.failure) << "\n";
+    return std::nullopt;
+  }
+  const double sim_s = r.sim.value("sim_time_s", 0.0);
+  const double ticks = r.sim.value("ticks", 0.0);
+  nlohmann::json e;
+  e["seed"] = r.seed;
+  e["outcome"] = r.outcome;
+  e["sim_time_s"] = sim_s;
+  e["ticks"] = ticks;
+  e["wall_time_s"] = r.wall_time_s;
+  e["rtf_whole"] = sim_s / r.wall_time_s;
+  const double ticks_wall_s = r.sim.value("ticks_wall_s", 0.0);
+  // The first frame's tick is start-up: the ticks after it are what the rtf counts.
+  const double tick_s = ticks > 0 ? sim_s / ticks : 0.0;
+  e["rtf"] = ticks_wall_s > 0 ? (sim_s - tick_s) / ticks_wall_s : sim_s / r.wall_time_s;
+  e["startup_s"] = r.wall_time_s - ticks_wall_s;
+  e["tick_rtt_us"] = ticks > 1 && ticks_wall_s > 0 ? 1e6 * ticks_wall_s / (ticks - 1) : 0.0;
+  e["cpu_ms_per_tick"] = ticks > 0 ? 1e3 * (after.cpu_s - before.cpu_s) / ticks : 0.0;
+  e["ctx_switches_per_tick"] = ticks > 0 ? (after.switches - before.switches) / ticks : 0.0;
+  return e;
+}
+
+// One episode of the baseline build, through its own pe_bench_lockstep: its last JSON line.
+std::optional<nlohmann::json> RunBaseline(const std::string& bin_dir,
+                                          const std::vector<std::string>& args,
+                                          const std::string& out_path) {
+  std::vector<std::string> argv = {bin_dir + "/pe_bench_lockstep"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  pe::launch::ChildProcess child(argv, out_path, out_path + ".err");
+  const std::optional<int> code = child.Wait(std::chrono::minutes(15));
+  if (!code) child.Stop(std::chrono::seconds(2));
+  const std::string last = pe::launch::LastLine(pe::launch::ReadTextFile(out_path));
+  try {
+    nlohmann::json j = nlohmann::json::parse(last);
+    if (code && *code == 0) return j;
+  } catch (const nlohmann::json::exception&) {
+  }
+  std::cerr << "baseline episode failed (" << argv[0]
+            << "): " << pe::launch::ReadTextFile(out_path + ".err") << "\n";
+  return std::nullopt;
+}
+
+void Print(const char* who, const nlohmann::json& e) {
+  std::cout << who << " seed " << e.value("seed", std::int64_t{0}) << ": " << e.value("outcome", "")
+            << ", rtf " << e.value("rtf", 0.0) << " (whole "
+            << e.value("rtf_whole", e.value("rtf", 0.0)) << "), start-up "
+            << e.value("startup_s", 0.0) << " s, tick rtt " << e.value("tick_rtt_us", 0.0)
+            << " us, CPU " << e.value("cpu_ms_per_tick", 0.0) << " ms/tick, "
+            << e.value("ctx_switches_per_tick", 0.0) << " switches/tick" << std::endl;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -29,6 +147,7 @@ int main(int argc, char** argv) {
   std::string scenario = "maps/scenarios/arena_0pct.yaml";
   int episodes = 5;
   std::int64_t first_seed = 1;
+  std::string pursuer_policy, evader_policy, baseline_bin;
   app.add_option("scenario", scenario, "Scenario YAML file")->capture_default_str();
   app.add_option("--episodes", episodes, "Number of episodes")
       ->check(CLI::Range(1, 10000))
@@ -36,48 +155,97 @@ int main(int argc, char** argv) {
   app.add_option("--first-seed", first_seed, "Seed of the first episode (then +1 each)")
       ->check(pe::SeedCheck())
       ->capture_default_str();
+  const std::vector<std::string> policies = {"parked", "line", "circle"};
+  app.add_option("--pursuer-policy", pursuer_policy,
+                 "scripted pursuer instead of the intelligent one (it still senses and maps)")
+      ->check(CLI::IsMember(policies));
+  app.add_option("--evader-policy", evader_policy, "scripted evader (parked, line, circle)")
+      ->check(CLI::IsMember(policies));
+  app.add_option("--baseline-bin", baseline_bin,
+                 "bin folder of another build: its pe_bench_lockstep plays the same seeds, "
+                 "alternating with this build's")
+      ->check(CLI::ExistingDirectory);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : pe::kExitBadInput;
   }
+  if (!baseline_bin.empty() && !std::filesystem::exists(baseline_bin + "/pe_bench_lockstep")) {
+    std::cerr << "pe_bench_lockstep: --baseline-bin " << baseline_bin
+              << ": no pe_bench_lockstep there\n";
+    return pe::kExitBadInput;
+  }
 
-  std::vector<double> rtf, rtt_us;
-  nlohmann::json settings;
-  int failed = 0;
+  const double load_before = LoadAverage();
+  Series ours, base;
+  const std::string tmp =
+      std::filesystem::temp_directory_path() / ("pe_bench_lockstep_" + std::to_string(getpid()));
   try {
     for (int i = 0; i < episodes; ++i) {
+      const std::int64_t seed = first_seed + i;
       pe::launch::EpisodeRequest request;
       request.scenario_path = scenario;
-      request.seed = first_seed + i;
-      const pe::launch::EpisodeResult r = pe::launch::RunEpisode(request);
-      if (!r.finished || r.outcome == "aborted") {
-        ++failed;
-        std::cerr << "episode seed " << first_seed + i
-                  << " failed: " << (r.finished ? r.sim.value("reason", "") : r.failure) << "\n";
-        continue;
+      request.seed = seed;
+      if (!pursuer_policy.empty()) request.policy_by_role["pursuer"] = pursuer_policy;
+      if (!evader_policy.empty()) request.policy_by_role["evader"] = evader_policy;
+      const auto run_ours = [&] {
+        if (const auto e = RunOne(request)) {
+          ours.Add(*e);
+          Print("this build", *e);
+        } else {
+          ++ours.failed;
+        }
+      };
+      const auto run_base = [&] {
+        std::vector<std::string> args = {scenario, "--episodes", "1", "--first-seed",
+                                         std::to_string(seed)};
+        if (!pursuer_policy.empty()) args.insert(args.end(), {"--pursuer-policy", pursuer_policy});
+        if (!evader_policy.empty()) args.insert(args.end(), {"--evader-policy", evader_policy});
+        if (auto e = RunBaseline(baseline_bin, args, tmp + ".out")) {
+          (*e)["seed"] = seed;
+          base.Add(*e);
+          Print("baseline  ", *e);
+        } else {
+          ++base.failed;
+        }
+      };
+      // Alternate which build goes first, so that a drift in load favours neither.
+      if (baseline_bin.empty()) {
+        run_ours();
+      } else if (i % 2 == 0) {
+        run_ours();
+        run_base();
+      } else {
+        run_base();
+        run_ours();
       }
-      const double sim_s = r.sim.value("sim_time_s", 0.0);
-      rtf.push_back(sim_s / r.wall_time_s);
-      const double ticks = r.sim.value("ticks", 0.0);
-      rtt_us.push_back(ticks > 0 ? 1e6 * r.wall_time_s / ticks : 0.0);
-      settings["tick_hz"] = sim_s > 0 ? ticks / sim_s : 0.0;
-      std::cout << "seed " << r.seed << ": " << r.outcome << ", " << sim_s << " s simulated in "
-                << r.wall_time_s << " s wall, rtf " << rtf.back() << ", tick rtt " << rtt_us.back()
-                << " us" << std::endl;
     }
   } catch (const pe::InputError& e) {
     std::cerr << "pe_bench_lockstep: " << e.what() << "\n";
     return pe::kExitBadInput;
   }
-  nlohmann::json out;
-  out["rtf"] = Median(rtf);
-  out["tick_rtt_us"] = Median(rtt_us);
+  std::error_code ec;
+  std::filesystem::remove(tmp + ".out", ec);
+  std::filesystem::remove(tmp + ".out.err", ec);
+
+  nlohmann::json out = ours.Medians();
   out["scenario"] = scenario;
-  out["tick_hz"] = settings.value("tick_hz", 0.0);
   out["episodes"] = episodes;
-  out["failed"] = failed;
+  out["first_seed"] = first_seed;
+  out["pursuer_policy"] = pursuer_policy.empty() ? "intelligent" : pursuer_policy;
+  out["evader_policy"] = evader_policy.empty() ? "intelligent" : evader_policy;
+  out["load_average"] = {load_before, LoadAverage()};
+  if (!baseline_bin.empty()) {
+    out["baseline"] = base.Medians();
+    out["baseline"]["bin"] = baseline_bin;
+    // A baseline older than the start-up split reports only the whole-episode rtf as "rtf".
+    const bool split = !base.startup_s.empty();
+    const double b = split ? Median(base.rtf) : Median(base.rtf_whole);
+    const double a = split ? Median(ours.rtf) : Median(ours.rtf_whole);
+    out["rtf_ratio"] = b > 0 ? a / b : 0.0;
+    out["rtf_ratio_of"] = split ? "rtf" : "rtf_whole";
+  }
   std::cout << out.dump() << std::endl;
-  return failed == 0 ? 0 : 1;
+  return ours.failed == 0 && base.failed == 0 ? 0 : 1;
 }
