@@ -53,6 +53,7 @@ void TickReporter::AfterStep(const Simulation& sim, Link& link) {
   if (second > last_second_ && !sim.state().over()) {
     last_second_ = second;
     sim.FillStatus(link.counters(), status_);
+    if (status_.reason.empty()) status_.reason = note_;
     link.bus().PublishEpisode(status_);
   }
 }

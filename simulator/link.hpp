@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <optional>
 #include <random>
+#include <string>
+#include <utility>
 
 #include "simulator/bus.hpp"
 #include "simulator/kinematics.hpp"
@@ -59,8 +61,11 @@ namespace pe::sim {
 class TickReporter {
  public:
   void AfterStep(const Simulation& sim, Link& link);
+  // Shown as EPISODE's reason while the episode runs (a dead agent); "" for none.
+  void set_note(std::string note) { note_ = std::move(note); }
 
  private:
+  std::string note_;
   pe::world_state_t truth_;
   pe::episode_status_t status_;
   std::int64_t last_second_ = 0;

@@ -41,6 +41,8 @@ struct Options {
   double silence_timeout_s = 5.0;
   double startup_timeout_s = 30.0;
   double watchdog_s = 0.25;
+  double agent_timeout_s = 2.0;
+  bool abort_on_silent_agent = false;
   pe::sim::FaultOptions faults;
   std::string truth_out;
   bool quiet = false;
@@ -131,6 +133,8 @@ int Run(const Options& opt, int stop_fd) {
     pe::sim::RealtimeSettings s;
     s.speed = opt.speed;
     s.watchdog_s = opt.watchdog_s;
+    s.agent_timeout_s = opt.agent_timeout_s;
+    s.abort_on_silent_agent = opt.abort_on_silent_agent;
     pe::sim::RunRealtime(sim, link, s);
   }
 
@@ -196,6 +200,13 @@ int main(int argc, char** argv) {
                  "realtime: stop a robot whose last command is older (simulated time) [s]")
       ->check(CLI::Range(0.001, 60.0))
       ->capture_default_str();
+  app.add_option("--agent-timeout-s", opt.agent_timeout_s,
+                 "realtime: a robot whose newest command answers a frame this old (simulated "
+                 "time) has a dead agent, named in EPISODE's reason [s]")
+      ->check(CLI::Range(0.01, 3600.0))
+      ->capture_default_str();
+  app.add_flag("--abort-on-silent-agent", opt.abort_on_silent_agent,
+               "realtime: end the episode as aborted when an agent is dead (--agent-timeout-s)");
   app.add_option("--test-drop-frames", opt.faults.drop_frames_p,
                  "TEST OPTION: drop this share of outgoing sensor frames")
       ->check(CLI::Range(0.0, 1.0));

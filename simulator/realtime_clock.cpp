@@ -1,8 +1,22 @@
 #include "simulator/realtime_clock.hpp"
 
 #include <algorithm>
+#include <sstream>
 
 namespace pe::sim {
+
+std::string SilentAgents(const Simulation& sim, const std::vector<std::int64_t>& latest_tick,
+                         double timeout_s) {
+  const double tick_s = sim.world().scenario().tick_s();
+  std::ostringstream out;
+  for (std::size_t r = 0; r < latest_tick.size(); ++r) {
+    const double age_s = static_cast<double>(sim.tick() - latest_tick[r]) * tick_s;
+    if (age_s <= timeout_s) continue;
+    out << (out.tellp() > 0 ? "; " : "") << "robot " << sim.world().scenario().robots[r].id
+        << " silent for " << age_s << " s (newest command answers tick " << latest_tick[r] << ")";
+  }
+  return out.str();
+}
 
 void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) {
   using Clock = std::chrono::steady_clock;
@@ -52,6 +66,12 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
           static_cast<double>(sim.tick() - latest_tick[r]) * tick_s < settings.watchdog_s;
       applied[r] = fresh ? latest[r] : WheelCommand{};
     }
+    const std::string silent = SilentAgents(sim, latest_tick, settings.agent_timeout_s);
+    if (!silent.empty() && settings.abort_on_silent_agent) {
+      sim.Abort(silent);
+      break;
+    }
+    reporter.set_note(silent);
     sim.Step(applied);
     reporter.AfterStep(sim, link);
     // Never try to catch up by more than one tick after a stall.

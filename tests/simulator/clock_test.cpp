@@ -170,5 +170,57 @@ TEST(RealtimeClock, CommandsAnsweringOldFramesAreNotApplied) {
   EXPECT_GT(moved(1, start1), 0.3);
 }
 
+// Real time: robot 0's agent answers for 0.5 s of simulated time and then dies; robot 1's answers
+// throughout. With the default agent timeout (2 s) EPISODE names robot 0 and the episode runs on;
+// with --abort-on-silent-agent it ends as aborted, naming robot 0 only, about 2 s after the last
+// answer.
+struct DeadAgentRun {
+  Outcome outcome;
+  std::string reason;
+  std::vector<std::string> running_reasons;  // EPISODE's reasons while running
+  double elapsed_s;
+};
+
+DeadAgentRun RunWithADeadAgent(bool abort_on_silent) {
+  const OccupancyGrid grid = test::FreeGrid();
+  Scenario s = ShortScenario();
+  s.time_limit_s = 4.0;
+  Simulation sim(s, grid, 5);
+  class Recording : public ScriptedBus {
+   public:
+    using ScriptedBus::ScriptedBus;
+    void PublishEpisode(const pe::episode_status_t& m) override { reasons.push_back(m.reason); }
+    std::vector<std::string> reasons;
+  } bus([&](int robot, const pe::sensor_frame_t& f) {
+    if (robot == 0 && f.tick >= 10) return std::vector<pe::motor_command_t>{};
+    return std::vector<pe::motor_command_t>{Answer(f, 0.2, 0.2)};
+  });
+  Link link(bus, 5, {}, 1);
+  RealtimeSettings settings;
+  settings.speed = 40.0;
+  settings.abort_on_silent_agent = abort_on_silent;
+  RunRealtime(sim, link, settings);
+  return {sim.state().outcome, sim.state().reason, bus.reasons, sim.elapsed_s()};
+}
+
+TEST(RealtimeClock, ADeadAgentIsNamedInEpisodeAndCanAbortIt) {
+  const std::string id0 = ShortScenario().robots[0].id;
+  const std::string id1 = ShortScenario().robots[1].id;
+  const DeadAgentRun reported = RunWithADeadAgent(false);
+  EXPECT_EQ(reported.outcome, Outcome::kTimeout);
+  ASSERT_FALSE(reported.running_reasons.empty());
+  EXPECT_EQ(reported.running_reasons.front(), "") << "alive at 1 s";
+  EXPECT_NE(reported.running_reasons.back().find("robot " + id0 + " silent"), std::string::npos)
+      << reported.running_reasons.back();
+  EXPECT_EQ(reported.running_reasons.back().find("robot " + id1), std::string::npos);
+
+  const DeadAgentRun aborted = RunWithADeadAgent(true);
+  EXPECT_EQ(aborted.outcome, Outcome::kAborted);
+  EXPECT_NE(aborted.reason.find("robot " + id0 + " silent"), std::string::npos) << aborted.reason;
+  EXPECT_EQ(aborted.reason.find("robot " + id1), std::string::npos) << aborted.reason;
+  // Last answer at tick 9 (0.45 s); dead once it is more than 2 s old.
+  EXPECT_NEAR(aborted.elapsed_s, 0.45 + 2.0, 0.1);
+}
+
 }  // namespace
 }  // namespace pe::sim
