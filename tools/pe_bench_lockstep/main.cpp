@@ -13,6 +13,7 @@
 // with the ratio of this build's rtf to the baseline's.
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -20,6 +21,8 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
 #include <vector>
 
 #include "common/cli_checks.hpp"
@@ -117,9 +120,15 @@ std::optional<nlohmann::json> RunBaseline(const std::string& bin_dir,
                                           const std::string& out_path) {
   std::vector<std::string> argv = {bin_dir + "/pe_bench_lockstep"};
   argv.insert(argv.end(), args.begin(), args.end());
-  pe::launch::ChildProcess child(argv, out_path, out_path + ".err");
-  const std::optional<int> code = child.Wait(std::chrono::minutes(15));
-  if (!code) child.Stop(std::chrono::seconds(2));
+  std::optional<int> code;
+  try {
+    pe::launch::ChildProcess child(argv, out_path, out_path + ".err");
+    code = child.Wait(std::chrono::minutes(15));
+    if (!code) child.Stop(std::chrono::seconds(2));
+  } catch (const std::runtime_error& e) {
+    std::cerr << "baseline: " << argv[0] << " did not start: " << e.what() << "\n";
+    return std::nullopt;
+  }
   const std::string last = pe::launch::LastLine(pe::launch::ReadTextFile(out_path));
   try {
     nlohmann::json j = nlohmann::json::parse(last);
