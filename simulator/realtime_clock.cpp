@@ -5,17 +5,24 @@
 
 namespace pe::sim {
 
+double AnsweredAgeS(const Simulation& sim, std::int64_t latest_tick) {
+  return static_cast<double>(sim.tick() - latest_tick) * sim.world().scenario().tick_s();
+}
+
 std::string SilentAgents(const Simulation& sim, const std::vector<std::int64_t>& latest_tick,
                          double timeout_s) {
-  const double tick_s = sim.world().scenario().tick_s();
-  std::ostringstream out;
+  std::string out;
   for (std::size_t r = 0; r < latest_tick.size(); ++r) {
-    const double age_s = static_cast<double>(sim.tick() - latest_tick[r]) * tick_s;
+    const double age_s = AnsweredAgeS(sim, latest_tick[r]);
     if (age_s <= timeout_s) continue;
-    out << (out.tellp() > 0 ? "; " : "") << "robot " << sim.world().scenario().robots[r].id
-        << " silent for " << age_s << " s (newest command answers tick " << latest_tick[r] << ")";
+    std::ostringstream one;
+    one << "robot " << sim.world().scenario().robots[r].id << " silent for " << age_s << " s ("
+        << (latest_tick[r] < 0 ? std::string("no command yet")
+                               : "newest command answers tick " + std::to_string(latest_tick[r]))
+        << ")";
+    out += (out.empty() ? "" : "; ") + one.str();
   }
-  return out.str();
+  return out;
 }
 
 void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) {
@@ -62,8 +69,7 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
       // The age of what the command answers, not of its arrival: an agent that answers old frames
       // steers from where the robot was, and a robot driven so must stop as a silent one does.
       const bool fresh =
-          latest_tick[r] >= 0 &&
-          static_cast<double>(sim.tick() - latest_tick[r]) * tick_s < settings.watchdog_s;
+          latest_tick[r] >= 0 && AnsweredAgeS(sim, latest_tick[r]) < settings.watchdog_s;
       applied[r] = fresh ? latest[r] : WheelCommand{};
     }
     const std::string silent = SilentAgents(sim, latest_tick, settings.agent_timeout_s);

@@ -22,8 +22,13 @@ struct RealtimeSettings {
   bool abort_on_silent_agent = false;
 };
 
-// The robots (ids, in scenario order) whose newest answered tick is more than timeout_s old at
-// `tick` (-1: none answered yet), as "robot E1 silent for 2.5 s" ("" when none).
+// Simulated time from the tick a robot's newest command answers (latest_tick; -1: none yet) to the
+// simulation's present tick [s].
+double AnsweredAgeS(const Simulation& sim, std::int64_t latest_tick);
+
+// The robots (ids, in scenario order) whose newest command answers a tick more than timeout_s old
+// (latest_tick per robot, -1: none yet), as "robot E1 silent for 2.5 s (newest command answers
+// tick 9)", "; "-separated ("" when none).
 std::string SilentAgents(const Simulation& sim, const std::vector<std::int64_t>& latest_tick,
                          double timeout_s);
 

@@ -222,5 +222,22 @@ TEST(RealtimeClock, ADeadAgentIsNamedInEpisodeAndCanAbortIt) {
   EXPECT_NEAR(aborted.elapsed_s, 0.45 + 2.0, 0.1);
 }
 
+TEST(RealtimeClock, SilentAgentsNamesEachDeadOneAndOneThatNeverAnswered) {
+  const OccupancyGrid grid = test::FreeGrid();
+  Scenario s = ShortScenario();
+  s.time_limit_s = 10.0;
+  Simulation sim(s, grid, 5);
+  for (int k = 0; k < 50; ++k) sim.Step(std::vector<WheelCommand>(2));  // 2.5 s
+  const std::string id0 = s.robots[0].id, id1 = s.robots[1].id;
+  EXPECT_EQ(SilentAgents(sim, {45, 49}, 2.0), "");
+  EXPECT_EQ(SilentAgents(sim, {-1, 49}, 2.0),
+            "robot " + id0 + " silent for 2.55 s (no command yet)");
+  const std::string both = SilentAgents(sim, {-1, 5}, 2.0);
+  EXPECT_NE(both.find("robot " + id1 + " silent for 2.25 s (newest command answers tick 5)"),
+            std::string::npos)
+      << both;
+  EXPECT_NE(both.find("; "), std::string::npos) << both;
+}
+
 }  // namespace
 }  // namespace pe::sim

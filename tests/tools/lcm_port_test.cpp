@@ -18,12 +18,6 @@
 namespace pe::launch {
 namespace {
 
-int PortOf(const std::string& url) {
-  const std::size_t colon = url.rfind(':');
-  const std::size_t q = url.find('?', colon);
-  return std::stoi(url.substr(colon + 1, q - colon - 1));
-}
-
 TEST(LcmPort, TheEphemeralRangeIsReadFromTheKernelFileOrLinuxDefault) {
   const std::string dir = test::TempDir();
   std::ofstream(dir + "/range") << "40000\t50000\n";
@@ -74,7 +68,7 @@ TEST(LcmPort, FreshUrlsAreDistinctOutsideTheEphemeralRangeAndFree) {
     const std::string url = FreshLcmUrl();
     ASSERT_EQ(url.rfind("udpm://239.255.76.67:", 0), 0u) << url;
     EXPECT_NE(url.find("?ttl=0"), std::string::npos) << url;
-    const int port = PortOf(url);
+    const int port = UrlPort(url);
     EXPECT_TRUE(allowed.Contains(port)) << port;
     if (allowed.size() < 65536 - 20000) {
       EXPECT_FALSE(ephemeral.Contains(port)) << port;
@@ -87,7 +81,7 @@ TEST(LcmPort, FreshUrlsAreDistinctOutsideTheEphemeralRangeAndFree) {
 // while the episode's own LCM sockets (SO_REUSEADDR) still bind it.
 TEST(LcmPort, AFreshPortIsClaimedAndStillBindsForLcm) {
   const std::string url = FreshLcmUrl();
-  const int port = PortOf(url);
+  const int port = UrlPort(url);
   EXPECT_FALSE(UdpPortFree(port)) << "port " << port << " looks free to another process";
   const int fd = socket(AF_INET, SOCK_DGRAM, 0);
   ASSERT_GE(fd, 0);
@@ -109,9 +103,15 @@ namespace pe::launch {
 namespace {
 
 // A process running episode after episode holds no socket for the past ones.
+TEST(LcmPort, UrlPortReadsThePortOfAUrl) {
+  EXPECT_EQ(UrlPort("udpm://239.255.76.67:7667?ttl=0"), 7667);
+  EXPECT_EQ(UrlPort("udpm://239.255.76.67:21000"), 21000);
+  EXPECT_EQ(UrlPort("memq://"), -1);
+}
+
 TEST(LcmPort, AReleasedUrlIsNoLongerClaimed) {
   const std::string url = FreshLcmUrl();
-  const int port = PortOf(url);
+  const int port = UrlPort(url);
   ASSERT_FALSE(UdpPortFree(port));
   ReleaseLcmUrl(url);
   EXPECT_TRUE(UdpPortFree(port)) << "port " << port << " still held after its release";

@@ -35,12 +35,6 @@ Claims& TheClaims() {
   return c;
 }
 
-int PortOfUrl(const std::string& url) {
-  const std::size_t colon = url.rfind(':');
-  if (colon == std::string::npos) return -1;
-  return static_cast<int>(std::strtol(url.c_str() + colon + 1, nullptr, 10));
-}
-
 // Holds UDP `port` with SO_REUSEADDR, as LCM's receive socket binds it, so that the port shows in
 // the kernel's tables from the moment it is handed out (another process's FreshLcmUrl then skips
 // it) and the episode's own sockets can still bind it. The claim joins no group and receives
@@ -121,8 +115,17 @@ std::string FreshLcmUrl() {
   return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0";
 }
 
+int UrlPort(const std::string& url) {
+  const std::size_t colon = url.rfind(':');
+  if (colon == std::string::npos) return -1;
+  const char* digits = url.c_str() + colon + 1;
+  char* end = nullptr;
+  const long port = std::strtol(digits, &end, 10);
+  return end == digits || port < 0 || port > kHighest ? -1 : static_cast<int>(port);
+}
+
 void ReleaseLcmUrl(const std::string& url) {
-  const int port = PortOfUrl(url);
+  const int port = UrlPort(url);
   Claims& c = TheClaims();
   const std::lock_guard<std::mutex> lock(c.mu);
   for (auto it = c.held.begin(); it != c.held.end(); ++it) {

@@ -36,6 +36,9 @@ bool UdpPortFree(int port);
 // it free, and two tests running side by side once shared one episode's bus.
 std::string FreshLcmUrl();
 
+// The port of a udpm URL ("udpm://239.255.76.67:7667?ttl=0": 7667), -1 when it has none.
+int UrlPort(const std::string& url);
+
 // Gives up the claim FreshLcmUrl made for `url` (nothing when there is none): once the episode
 // is over, so that a process running episode after episode holds no socket for past ones.
 void ReleaseLcmUrl(const std::string& url);

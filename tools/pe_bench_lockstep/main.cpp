@@ -61,10 +61,15 @@ struct Series {
   std::vector<double> rtf, rtf_whole, startup_s, rtt_us, cpu_ms, switches;
   int failed = 0;
 
+  // A baseline older than the start-up split prints only the whole-episode figure, as "rtf": it
+  // counts as rtf_whole, and this series then has no rtf over the ticks.
   void Add(const nlohmann::json& e) {
-    rtf.push_back(e.value("rtf", 0.0));
+    const bool split = e.contains("startup_s");
+    if (split) {
+      rtf.push_back(e.value("rtf", 0.0));
+      startup_s.push_back(e["startup_s"].get<double>());
+    }
     rtf_whole.push_back(e.value("rtf_whole", e.value("rtf", 0.0)));
-    if (e.contains("startup_s")) startup_s.push_back(e["startup_s"].get<double>());
     rtt_us.push_back(e.value("tick_rtt_us", 0.0));
     if (e.contains("cpu_ms_per_tick")) cpu_ms.push_back(e["cpu_ms_per_tick"].get<double>());
     if (e.contains("ctx_switches_per_tick")) {
@@ -73,7 +78,7 @@ struct Series {
   }
   nlohmann::json Medians() const {
     nlohmann::json j;
-    j["rtf"] = Median(rtf);
+    if (!rtf.empty()) j["rtf"] = Median(rtf);
     j["rtf_whole"] = Median(rtf_whole);
     j["tick_rtt_us"] = Median(rtt_us);
     if (!startup_s.empty()) j["startup_s"] = Median(startup_s);
@@ -141,12 +146,18 @@ std::optional<nlohmann::json> RunBaseline(const std::string& bin_dir,
 }
 
 void Print(const char* who, const nlohmann::json& e) {
-  std::cout << who << " seed " << e.value("seed", std::int64_t{0}) << ": " << e.value("outcome", "")
-            << ", rtf " << e.value("rtf", 0.0) << " (whole "
-            << e.value("rtf_whole", e.value("rtf", 0.0)) << "), start-up "
-            << e.value("startup_s", 0.0) << " s, tick rtt " << e.value("tick_rtt_us", 0.0)
-            << " us, CPU " << e.value("cpu_ms_per_tick", 0.0) << " ms/tick, "
-            << e.value("ctx_switches_per_tick", 0.0) << " switches/tick" << std::endl;
+  std::cout << who << " seed " << e.value("seed", std::int64_t{0}) << ": "
+            << e.value("outcome", "");
+  if (!e.contains("startup_s")) {
+    // An older build's benchmark: its one figure is the whole-episode rtf.
+    std::cout << ", rtf (whole episode) " << e.value("rtf", 0.0) << std::endl;
+    return;
+  }
+  std::cout << ", rtf " << e.value("rtf", 0.0) << " (whole " << e.value("rtf_whole", 0.0)
+            << "), start-up " << e.value("startup_s", 0.0) << " s, tick rtt "
+            << e.value("tick_rtt_us", 0.0) << " us, CPU " << e.value("cpu_ms_per_tick", 0.0)
+            << " ms/tick, " << e.value("ctx_switches_per_tick", 0.0) << " switches/tick"
+            << std::endl;
 }
 
 }  // namespace
@@ -248,8 +259,7 @@ int main(int argc, char** argv) {
   if (!baseline_bin.empty()) {
     out["baseline"] = base.Medians();
     out["baseline"]["bin"] = baseline_bin;
-    // A baseline older than the start-up split reports only the whole-episode rtf as "rtf".
-    const bool split = !base.startup_s.empty();
+    const bool split = !base.rtf.empty();
     const double b = split ? Median(base.rtf) : Median(base.rtf_whole);
     const double a = split ? Median(ours.rtf) : Median(ours.rtf_whole);
     out["rtf_ratio"] = b > 0 ? a / b : 0.0;
