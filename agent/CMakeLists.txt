@@ -23,6 +23,7 @@ add_library(pe_agent_core STATIC
   reactive/known_obstacles.cpp
   reactive/obstacle_avoidance.cpp
   reactive/random_walk.cpp
+  reactive/trail.cpp
   reactive/pure_pursuit.cpp
   tasks/behaviour_task.cpp
   tasks/mapping_task.cpp
@@ -30,6 +31,7 @@ add_library(pe_agent_core STATIC
   tasks/sensing_task.cpp
   tasks/simple_behaviour.cpp
   tasks/stuck_detector.cpp
+  tasks/turn_round_watch.cpp
   tasks/telemetry_task.cpp)
 target_include_directories(pe_agent_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pe_agent_core PUBLIC pe_common pe_planner)  # config holds PlannerSettings

@@ -19,38 +19,18 @@ constexpr double kWalkBackUpSpeed = 0.5;
 constexpr double kWalkBackUpReachedM = 1.0 * kMetresPerInch;
 // Without a trail (just started), back off straight for this long.
 constexpr double kWalkBackUpBlindS = 0.75;
-// The trail keeps a point every 2 in, enough for the back-up distance and some.
-constexpr double kTrailSpacingM = 2.0 * kMetresPerInch;
-constexpr std::size_t kTrailPoints = 40;
 
 }  // namespace
 
 RandomWalk::RandomWalk(const DriveGeometry& geometry, std::uint64_t seed)
     : geometry_(geometry), rng_(seed) {}
 
-void RandomWalk::RecordTrail(const Vec2& position) {
-  if (!trail_.empty() && (position - trail_.back()).norm() < kTrailSpacingM) return;
-  trail_.push_back(position);
-  if (trail_.size() > kTrailPoints) trail_.pop_front();
-}
-
-std::optional<Vec2> RandomWalk::TrailPointBack(const Vec2& position, double distance_m) const {
-  double walked = 0.0;
-  Vec2 from = position;
-  for (auto it = trail_.rbegin(); it != trail_.rend(); ++it) {
-    walked += (*it - from).norm();
-    from = *it;
-    if (walked >= distance_m) return *it;
-  }
-  return std::nullopt;
-}
-
-Twist RandomWalk::Step(const Pose2& pose, double now_s) {
+Twist RandomWalk::Step(const Pose2& pose, double now_s, const Trail& trail) {
   const double v_back = kWalkBackUpSpeed * geometry_.max_wheel_speed_mps;
   if (change_s_ < 0.0) {
     // A fresh walk starts by backing off: a robot wedged apex-first against a wall end can
     // neither turn in place nor go forward without touching it.
-    back_up_to_ = TrailPointBack(pose.position(), kWalkBackUpM);
+    back_up_to_ = trail.PointBack(pose.position(), kWalkBackUpM);
     change_s_ = now_s + (back_up_to_ ? kWalkBackUpMaxS : kWalkBackUpBlindS);
     heading_rad_ = pose.theta;
     backing_up_ = true;

@@ -5,11 +5,11 @@
 // headings for 1-3 s each. Seeded, on the passed-in sensor clock.
 
 #include <cstdint>
-#include <deque>
 #include <optional>
 #include <random>
 
 #include "agent/diff_drive.hpp"
+#include "agent/reactive/trail.hpp"
 #include "common/geometry.hpp"
 
 namespace pe::agent {
@@ -18,26 +18,21 @@ class RandomWalk {
  public:
   RandomWalk(const DriveGeometry& geometry, std::uint64_t seed);
 
-  // Every frame, walking or not: the trail the walk backs off along.
-  void RecordTrail(const Vec2& position);
-  // The walk's command at now_s; the first call after Reset() starts a fresh walk.
-  Twist Step(const Pose2& pose, double now_s);
+  // The walk's command at now_s; the first call after Reset() starts a fresh walk, backing off
+  // along `trail` (recorded every frame, walking or not).
+  Twist Step(const Pose2& pose, double now_s, const Trail& trail);
   // The next Step starts a fresh walk (with a new heading).
   void Reset() { change_s_ = -1.0; }
   // Backing off: a reverse move, about which the front range sensors say nothing.
   bool backing_up() const { return backing_up_; }
 
  private:
-  // Where the robot was `distance_m` back along its trail, if the trail is that long.
-  std::optional<Vec2> TrailPointBack(const Vec2& position, double distance_m) const;
-
   DriveGeometry geometry_;
   std::mt19937_64 rng_;
   double heading_rad_ = 0.0;
   double change_s_ = -1.0;  // when to draw the next random heading (< 0: walk not started)
   bool backing_up_ = false;
   std::optional<Vec2> back_up_to_;  // the trail point the walk backs off to
-  std::deque<Vec2> trail_;          // recent positions, newest last, a few cm apart
 };
 
 }  // namespace pe::agent

@@ -17,8 +17,13 @@ namespace {
 
 // Seed offset so that the motor task's stream differs from other seeded parts.
 constexpr std::uint64_t kSeedSalt = 0x6d6f746f72ULL;
-// A plan whose first heading swings by more than this between ticks has turned round.
+// Steering more than this off the direction of travel is turning round ...
 constexpr double kTurnedRoundRad = 2.0 * kPi / 3.0;
+// ... the direction taken over this much of the trail.
+constexpr double kTravelM = 12.0 * kMetresPerInch;
+// The trail keeps a point every 2 in, enough for the walk's back-up distance and some.
+constexpr double kTrailSpacingM = 2.0 * kMetresPerInch;
+constexpr std::size_t kTrailPoints = 40;
 
 }  // namespace
 
@@ -29,20 +34,23 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
       lookahead_m_(config.control.lookahead_m),
       max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
+      trail_(kTrailSpacingM, kTrailPoints),
+      turn_round_(kTurnedRoundRad, kTravelM),
       walk_(geometry_, config.seed ^ kSeedSalt),
       blocked_reflex_(config.control.blocked_reflex) {}
 
 void MotorControlTask::Run(AgentState& state) {
-  walk_.RecordTrail(state.pose.position());
+  trail_.Record(state.pose.position());
   const BehaviourDecision& b = state.behaviour;
   WheelSpeeds desired;
   std::optional<WheelSpeeds> intent;  // path following before the slew limit
+  std::optional<Vec2> steer_to;       // path following: the point steered to
   bool following = false;
   bool reversing = false;  // the path's first segment, driven backwards
   if (b.open_loop) {
     desired = ClampKeepTurn(*b.open_loop);
   } else if (b.random_walk) {
-    desired = TwistToWheels(walk_.Step(state.pose, state.now_s), geometry_);
+    desired = TwistToWheels(walk_.Step(state.pose, state.now_s, trail_), geometry_);
   } else if (b.hold) {
     // A declared hold (the evader waiting at its hiding point) stands still: following the path
     // on to a goal it already stands at spun it on the spot until the stuck detector fired.
@@ -53,6 +61,9 @@ void MotorControlTask::Run(AgentState& state) {
     Twist t = reversing ? ReversePursuit(state.pose, state.path->knots[1], geometry_)
               : on_path ? PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_)
                         : PurePursuit(state.pose, {*b.goal}, lookahead_m_, geometry_);
+    steer_to = reversing ? state.path->knots[1]
+               : on_path ? CarrotPoint(state.pose.position(), state.path->knots, lookahead_m_)
+                         : *b.goal;
     intent = TwistToWheels(t, geometry_);
     if (have_last_turn_) {
       // Slew-limit the turn rate from the last command actually sent; forward speed is scaled
@@ -116,18 +127,14 @@ void MotorControlTask::Run(AgentState& state) {
   // A random walk is not trying: it clears the window, so that following the path afterwards gets
   // a whole window of its own (a window spanning the walk found "no progress" at once whenever
   // the walk had stayed in a pocket, and started walk after walk there).
-  // A plan that turned round (its first heading swung by more than kTurnedRoundRad since the last
-  // tick) is a new attempt: the robot found a dead end ahead and sets off back.
-  if (following && state.path && state.path->knots.size() >= 2) {
-    const Vec2 d = state.path->knots[1] - state.path->knots[0];
-    const double heading = std::atan2(d.y(), d.x());
-    if (have_path_heading_ && std::abs(WrapAngle(heading - path_heading_rad_)) > kTurnedRoundRad) {
+  // Turning round (the way ahead points back along the way the robot came) is a new attempt: the
+  // robot found a dead end ahead, or a new goal lies behind it.
+  if (steer_to) {
+    if (turn_round_.Update(state.pose.position(), *steer_to, trail_)) {
       stuck_.Restart(state.pose.position());
     }
-    path_heading_rad_ = heading;
-    have_path_heading_ = true;
   } else {
-    have_path_heading_ = false;
+    turn_round_.Reset();
   }
   const WheelSpeeds& want = intent ? *intent : desired;
   const bool trying = !b.random_walk && std::abs(want.left) + std::abs(want.right) > 0.05;

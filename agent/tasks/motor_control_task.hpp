@@ -14,8 +14,10 @@
 #include "agent/diff_drive.hpp"
 #include "agent/reactive/blocked_reflex.hpp"
 #include "agent/reactive/random_walk.hpp"
+#include "agent/reactive/trail.hpp"
 #include "agent/task.hpp"
 #include "agent/tasks/stuck_detector.hpp"
+#include "agent/tasks/turn_round_watch.hpp"
 
 namespace pe::agent {
 
@@ -33,13 +35,13 @@ class MotorControlTask : public Task {
   double lookahead_m_;
   double max_turn_step_rps_;  // path following: largest turn-rate change per run
   StuckDetector stuck_;
+  Trail trail_;
+  TurnRoundWatch turn_round_;
   RandomWalk walk_;
   BlockedReflex reflex_;
   bool blocked_reflex_;
   bool have_last_turn_ = false;
-  bool have_path_heading_ = false;
-  double path_heading_rad_ = 0.0;  // the last tick's path, its first segment's heading
-  bool last_was_path_ = false;     // the last command came from path/goal following, unmodified
+  bool last_was_path_ = false;  // the last command came from path/goal following, unmodified
 };
 
 }  // namespace pe::agent
