@@ -31,6 +31,7 @@ const std::string kArenaAlone =
     SourcePath("tests/behaviour_integration/data/arena_pursuer_boxed.yaml");
 const std::string kOpen60 = SourcePath("tests/behaviour_integration/data/open_60s.yaml");
 const std::string kArena = SourcePath("maps/scenarios/arena_0pct.yaml");
+const std::string kTrap = SourcePath("tests/behaviour_integration/data/trap_slot.yaml");
 
 struct EpisodeRun {
   std::int64_t seed = 0;
@@ -180,8 +181,30 @@ TEST(BehaviourIntegration, PursuerCapturesCircleEvaderWithin60SecondsForEverySee
   ExpectCapturesScriptedEvader("circle");
 }
 
+// Issue 14: the random walk is the fallback for a real trap. Wedged nose-first in a dead-end slot
+// it can neither drive on in nor turn round in, the evader is found stuck where it started, and
+// the walk gets it out: it reaches its goal below the slot, for every seed.
+TEST(BehaviourIntegration, RandomWalkGetsTheEvaderOutOfADeadEndSlotForEverySeed) {
+  std::vector<EpisodeRun> runs = RunSeeds(kTrap, {"--pursuer-policy", "parked"});
+  for (const EpisodeRun& r : runs) {
+    ASSERT_TRUE(r.summary.count("evader")) << "seed " << r.seed << ": no evader summary";
+    const nlohmann::json& e = r.summary.at("evader");
+    EXPECT_GE(e.value("stuck_firings", 0), 1) << "seed " << r.seed;
+    EXPECT_GT(e["mode_time_s"].value("random_walk", 0.0), 0.0) << "seed " << r.seed;
+    ASSERT_FALSE(e["stuck_events"].empty()) << "seed " << r.seed;
+    // The first firing is in the slot (inside x 3.63-4.01 m, mouth at y 4.57 m).
+    const nlohmann::json& first = e["stuck_events"][0];
+    EXPECT_NEAR(first["x_m"].get<double>(), 3.82, 0.19) << "seed " << r.seed;
+    EXPECT_GT(first["y_m"].get<double>(), 4.57) << "seed " << r.seed;
+  }
+  const int wins = CountAndReport("evader out of a dead-end slot", runs,
+                                  [](const EpisodeRun& r) { return r.outcome() == "evader_won"; });
+  EXPECT_EQ(wins, kSeeds);
+}
+
 // Issue 5: pursuer against evader in the arena, both behaviour layers: every episode ends with
-// an outcome, and across the seeds every mode of both layers is used.
+// an outcome, and across the seeds every mode of both layers is used but the random walk, which
+// a robot that navigates well need not use there (it has its own trap scenario above).
 TEST(BehaviourIntegration, PursuerAgainstEvaderInTheArenaUsesEveryMode) {
   std::vector<EpisodeRun> runs = RunSeeds(kArena, {});
   std::map<std::string, int> outcomes;
@@ -200,7 +223,7 @@ TEST(BehaviourIntegration, PursuerAgainstEvaderInTheArenaUsesEveryMode) {
 
   const std::set<std::string> evader = ModesUsed(runs, "evader");
   const std::set<std::string> pursuer = ModesUsed(runs, "pursuer");
-  for (const char* mode : {"go_to_goal", "flee", "evade", "random_walk"}) {
+  for (const char* mode : {"go_to_goal", "flee", "evade"}) {
     EXPECT_TRUE(evader.count(mode)) << "no evader used " << mode << " in " << kSeeds << " seeds";
   }
   for (const char* mode : {"explore", "pursue", "smart_seeding"}) {
