@@ -48,12 +48,17 @@ find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 include(cmake/OpenCVModules.cmake)
 
-# The git commit goes into every episode's provenance.
-execute_process(COMMAND git rev-parse --short=12 HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE PE_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT PE_GIT_COMMIT)
-  set(PE_GIT_COMMIT "unknown")
-endif()
+# The git commit goes into every episode's provenance: common/git_commit.hpp, written by
+# cmake/GitCommit.cmake at configure time and again on every build (only rewritten on a change).
+set(PE_GIT_COMMIT_CPP ${CMAKE_BINARY_DIR}/generated/git_commit.cpp)
+set(PE_GIT_COMMIT_ARGS -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${PE_GIT_COMMIT_CPP}
+    -P ${CMAKE_SOURCE_DIR}/cmake/GitCommit.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} ${PE_GIT_COMMIT_ARGS})
+add_custom_target(pe_git_commit_stamp COMMAND ${CMAKE_COMMAND} ${PE_GIT_COMMIT_ARGS}
+                  BYPRODUCTS ${PE_GIT_COMMIT_CPP} VERBATIM)
+add_library(pe_git_commit STATIC ${PE_GIT_COMMIT_CPP})
+target_include_directories(pe_git_commit PUBLIC ${CMAKE_SOURCE_DIR})
+add_dependencies(pe_git_commit pe_git_commit_stamp)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)

@@ -6,6 +6,5 @@ add_library(pe_simcore STATIC kinematics.cpp collision.cpp world.cpp ray_hits.cp
 target_link_libraries(pe_simcore PUBLIC pe_common pe_lcmtypes)
 
 add_executable(pe_sim main.cpp lcm_bridge.cpp truth_csv.cpp)
-target_link_libraries(pe_sim PRIVATE pe_simcore pe_mapio pe_lcmtypes CLI11::CLI11)
-target_compile_definitions(pe_sim PRIVATE PE_GIT_COMMIT="${PE_GIT_COMMIT}")
+target_link_libraries(pe_sim PRIVATE pe_simcore pe_mapio pe_lcmtypes pe_git_commit CLI11::CLI11)
 install(TARGETS pe_sim RUNTIME DESTINATION bin)

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "common/cli_checks.hpp"
+#include "common/git_commit.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 #include "common/scenario.hpp"
@@ -21,10 +22,6 @@
 #include "simulator/lockstep_clock.hpp"
 #include "simulator/realtime_clock.hpp"
 #include "simulator/truth_csv.hpp"
-
-#ifndef PE_GIT_COMMIT
-#define PE_GIT_COMMIT "unknown"
-#endif
 
 namespace {
 
@@ -112,7 +109,7 @@ int Run(const Options& opt, int stop_fd) {
   prov.scenario_yaml = scenario.text;
   prov.map_path = scenario.map_path;
   prov.map_sha256 = map.image_sha256;
-  prov.git_commit = PE_GIT_COMMIT;
+  prov.git_commit = pe::GitCommit();
   prov.seed = static_cast<std::int64_t>(scenario.seed);
   prov.clock_mode = opt.mode;
   bridge.PublishProvenance(prov);
