@@ -107,9 +107,9 @@ void EvaderBehaviour::UpdateHidingPoint(const BehaviourInput& in) {
   std::optional<VisibilityChoice> choice;
   if (last_seen_at_) {
     const double since_s = in.now_s - last_seen_s_;
-    choice =
-        LeastVisibleFrom(scoring, cands, ss, Watch(scoring, in.now_s), here, *last_seen_at_, rng_,
-                         settings_.evade_radius_m, settings_.pursuer_speed_mps * since_s);
+    choice = LeastVisibleFrom(scoring, cands, ss, Watch(scoring, in.now_s), here, *last_seen_at_,
+                              rng_, settings_.evade_radius_m, settings_.pursuer_speed_mps * since_s,
+                              Vec2(std::cos(in.pose.theta), std::sin(in.pose.theta)));
   } else {
     choice = MinVisibility(scoring, cands, ss, rng_, here, settings_.evade_radius_m);
   }

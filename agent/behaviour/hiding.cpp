@@ -20,12 +20,10 @@ WatchPoints ThreatWatchPoints(const VisibilityField& field, const Vec2& threat, 
   return MakeWatchPoints(field, threat, {}, ring);
 }
 
-std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
-                                                 const SeedCandidates& candidates,
-                                                 const SeedSettings& settings,
-                                                 const WatchPoints& watch, const Vec2& here,
-                                                 const Vec2& threat, std::mt19937_64& rng,
-                                                 double radius_m, double threat_reach_m) {
+std::optional<VisibilityChoice> LeastVisibleFrom(
+    const VisibilityField& field, const SeedCandidates& candidates, const SeedSettings& settings,
+    const WatchPoints& watch, const Vec2& here, const Vec2& threat, std::mt19937_64& rng,
+    double radius_m, double threat_reach_m, const std::optional<Vec2>& forward) {
   if (candidates.empty()) return std::nullopt;
   const std::vector<Vec2> seeds = radius_m > 0.0
                                       ? candidates.InDisc(here, radius_m, settings.num_seeds, rng)
@@ -34,6 +32,7 @@ std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
   const double threat_m = to_threat.norm();
   std::optional<VisibilityChoice> best;
   bool best_first = false;  // the evader reaches `best` before the pursuer can
+  bool best_ahead = false;  // `best` lies ahead of the evader
   for (const Vec2& seed : seeds) {
     // Running at the pursuer to hide is no hiding: seeds in a cone towards it are left out.
     const Vec2 to_seed = seed - here;
@@ -45,13 +44,17 @@ std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
     // Away from the pursuer (the half-plane beyond the evader) and reached first.
     const bool first =
         to_seed.dot(to_threat) < 0.0 && (seed - threat).norm() - threat_reach_m > seed_m;
+    const bool ahead = forward && to_seed.dot(*forward) > 0.0;
     const double score = SmartSeedingScore(field, seed, watch.points, watch.weights, settings);
     // Fewest watch points in sight (the score's whole part) first, then away and reached first,
-    // then the rest of the score (how open the point is).
-    const auto key = [](double s, bool f) { return std::make_tuple(std::floor(s), !f, s); };
-    if (!best || key(score, first) < key(best->score, best_first)) {
+    // then ahead, then the rest of the score (how open the point is).
+    const auto key = [](double s, bool f, bool a) {
+      return std::make_tuple(std::floor(s), !f, !a, s);
+    };
+    if (!best || key(score, first, ahead) < key(best->score, best_first, best_ahead)) {
       best = VisibilityChoice{seed, score};
       best_first = first;
+      best_ahead = ahead;
     }
   }
   return best;

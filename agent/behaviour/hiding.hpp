@@ -32,10 +32,16 @@ WatchPoints ThreatWatchPoints(const VisibilityField& field, const Vec2& threat, 
 // (how far the pursuer can have gone since it was seen, at the same speed). A hiding point off to
 // the pursuer's side sent the evader back the way it came, and flee, seeing the pursuer again,
 // turned it round once more (seen: evaders flipping between flee and evade at one spot until the
-// stuck detector fired).
-std::optional<VisibilityChoice> LeastVisibleFrom(
-    const VisibilityField& field, const SeedCandidates& candidates, const SeedSettings& settings,
-    const WatchPoints& watch, const Vec2& here, const Vec2& threat, std::mt19937_64& rng,
-    double radius_m = 0.0, double threat_reach_m = 0.0);
+// stuck detector fired). Among those, seeds ahead of the evader (in the half-plane its `forward`
+// unit vector points into, when given) win next: a hiding point behind a fleeing evader that is
+// no better hidden only costs a turn round, and flee turned it back when the pursuer came into
+// sight again.
+std::optional<VisibilityChoice> LeastVisibleFrom(const VisibilityField& field,
+                                                 const SeedCandidates& candidates,
+                                                 const SeedSettings& settings,
+                                                 const WatchPoints& watch, const Vec2& here,
+                                                 const Vec2& threat, std::mt19937_64& rng,
+                                                 double radius_m = 0.0, double threat_reach_m = 0.0,
+                                                 const std::optional<Vec2>& forward = std::nullopt);
 
 }  // namespace pe::behaviour

@@ -69,3 +69,50 @@ TEST(Hiding, TheEvaderHidesBeyondItselfNotOffToThePursuersSide) {
 
 }  // namespace
 }  // namespace pe::behaviour
+
+namespace pe::behaviour {
+namespace {
+
+// Beyond a wall with one opening (x = 200-205 in, open at y 140-160 in), two hiding places out of
+// the pursuer's sight, both beyond the evader and reached first: north-east and south-east. The
+// south-east one is the more sheltered (a wall inside it), so by openness alone it wins. An
+// evader facing north hides ahead of itself, north-east; facing south, south-east: a hiding point
+// behind a fleeing evader that is no better hidden only turns it round.
+TEST(Hiding, AmongHidingPointsAsGoodTheEvaderTakesOneAhead) {
+  OccupancyGrid belief(300, 300, kIn, Vec2::Zero(), Cell::kFree);
+  const auto wall = [&](int x0, int y0, int x1, int y1) {
+    for (int y = y0; y <= y1; ++y) {
+      for (int x = x0; x <= x1; ++x) belief.Set(x, y, Cell::kOccupied);
+    }
+  };
+  wall(200, 0, 205, 139);
+  wall(200, 161, 205, 299);
+  wall(240, 95, 299, 100);  // shelters the south-east corner
+  const VisibilityField field(belief);
+  const Vec2 threat(40 * kIn, 150 * kIn);
+  const Vec2 here(150 * kIn, 150 * kIn);
+  SeedSettings ss;
+  const ReachableSet reach(field, here, ss.passage_clearance_m, ss.start_radius_m);
+  const SeedCandidates cands(field, reach, ss.seed_clearance_m);
+  const WatchPoints watch = ThreatWatchPoints(field, threat, 30 * kIn, HidingSettings{});
+  int north_facing_north = 0, north_facing_south = 0, north_unoriented = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const auto hide_y = [&](const std::optional<Vec2>& forward) {
+      std::mt19937_64 rng(seed);
+      const std::optional<VisibilityChoice> hide =
+          LeastVisibleFrom(field, cands, ss, watch, here, threat, rng, 0.0, 10 * kIn, forward);
+      EXPECT_TRUE(hide.has_value());
+      EXPECT_GT(hide->point.x(), 205 * kIn);  // beyond the wall
+      return hide->point.y();
+    };
+    north_facing_north += hide_y(Vec2(0.0, 1.0)) > here.y();
+    north_facing_south += hide_y(Vec2(0.0, -1.0)) > here.y();
+    north_unoriented += hide_y(std::nullopt) > here.y();
+  }
+  EXPECT_EQ(north_facing_north, 5);
+  EXPECT_EQ(north_facing_south, 0);
+  EXPECT_EQ(north_unoriented, 0) << "the sheltered south-east corner wins on openness alone";
+}
+
+}  // namespace
+}  // namespace pe::behaviour
