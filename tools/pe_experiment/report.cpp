@@ -204,7 +204,7 @@ void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::stri
 }
 
 std::string WriteTable1(const ExperimentConfig& config, const std::vector<EpisodeRecord>& records,
-                        const std::string& dir, double wall_time_s) {
+                        const std::string& dir, double wall_time_s, const std::string& wall_note) {
   std::vector<ScenarioSummary> rows;
   for (const ScenarioEntry& e : config.scenarios) rows.push_back(Summarise(e, records));
 
@@ -258,7 +258,7 @@ std::string WriteTable1(const ExperimentConfig& config, const std::vector<Episod
         "their reasons).\n";
   md << "- Behaviours: prediction " << (config.prediction ? "on" : "off") << ", smart seeding "
      << (config.smart_seeding ? "on" : "off") << ", flee " << (config.flee ? "on" : "off") << ".\n";
-  md << "- Wall time of the whole run: " << Num(wall_time_s, 1) << " s.\n";
+  md << "- " << wall_note << ": " << Num(wall_time_s, 1) << " s.\n";
   {
     std::ofstream out = OpenOrThrow(dir + "/table1.md");
     out << md.str();

@@ -19,8 +19,10 @@ std::vector<std::string> CsvModeNames(const std::vector<EpisodeRecord>& records,
 
 void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::string& path);
 
-// Writes table1.md, table1.csv and table1.json into `dir`; returns the markdown.
+// Writes table1.md, table1.csv and table1.json into `dir`; returns the markdown. `wall_note` says
+// what the wall time is (a resumed run's or merged shards' is not one run's).
 std::string WriteTable1(const ExperimentConfig& config, const std::vector<EpisodeRecord>& records,
-                        const std::string& dir, double wall_time_s);
+                        const std::string& dir, double wall_time_s,
+                        const std::string& wall_note = "Wall time of the whole run");
 
 }  // namespace pe::experiment
