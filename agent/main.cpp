@@ -20,6 +20,7 @@
 #include "agent/parts.hpp"
 #include "agent/policies/policy.hpp"
 #include "agent/summary.hpp"
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 
 namespace {
@@ -65,12 +66,7 @@ int main(int argc, char** argv) {
   app.add_flag("--print-config", print_config,
                "print every setting of --config as it would run (defaults filled in), as YAML "
                "that loads back, and exit");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
   try {
     if (print_config) {

@@ -4,7 +4,10 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
+
+#include "common/input_error.hpp"
 
 namespace pe {
 
@@ -18,6 +21,18 @@ inline CLI::Validator SeedCheck() {
         return "";
       },
       "SEED>=0");
+}
+
+// Parses the command line. When that ends the program (--help: exit 0; a bad or missing flag:
+// CLI11's message, exit 2), returns the exit code; otherwise nothing, and the program goes on.
+inline std::optional<int> ParseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : kExitBadInput;
+  }
+  return std::nullopt;
 }
 
 }  // namespace pe

@@ -9,6 +9,7 @@
 // Exit 0; 1 when an episode failed or was aborted (left out of every rate); 2 for bad input.
 
 #include <signal.h>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -25,6 +26,7 @@
 #include <sstream>
 #include <thread>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 #include "common/scenario.hpp"
@@ -182,12 +184,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--out", out_dir, "Output folder")->capture_default_str();
   app.add_option("--maps", maps_dir, "Maps folder (holding scenarios/)")->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
   std::vector<CellSpec> cells;
   if (list) {

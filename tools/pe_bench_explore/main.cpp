@@ -16,6 +16,7 @@
 // Deterministic: the same flags give the same coverages. Bad flags or files: a message, exit 2.
 
 #include <CLI/CLI.hpp>
+#include <optional>
 
 #include <algorithm>
 #include <chrono>
@@ -34,6 +35,7 @@
 #include "agent/firmware.hpp"
 #include "agent/parts.hpp"
 #include "agent/tasks/planner_task.hpp"
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 #include "common/scenario.hpp"
@@ -235,12 +237,7 @@ int Main(int argc, char** argv) {
       ->check(CLI::Range(0.1, 3600.0));
   app.add_option("--every", every_s, "print the coverage every this many simulated seconds")
       ->check(CLI::Range(0.05, 3600.0));
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
   Scenario scenario = LoadScenario(scenario_path);
   const MapData map = LoadMap(scenario.map_path);

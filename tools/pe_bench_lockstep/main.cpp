@@ -185,12 +185,7 @@ int main(int argc, char** argv) {
                  "bin folder of another build: its pe_bench_lockstep plays the same seeds, "
                  "alternating with this build's")
       ->check(CLI::ExistingDirectory);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
   if (!baseline_bin.empty() && !std::filesystem::exists(baseline_bin + "/pe_bench_lockstep")) {
     std::cerr << "pe_bench_lockstep: --baseline-bin " << baseline_bin
               << ": no pe_bench_lockstep there\n";

@@ -19,6 +19,7 @@
 #include <regex>
 #include <thread>
 
+#include "common/cli_checks.hpp"
 #include "common/git_commit.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
@@ -281,12 +282,7 @@ int MergeMain(int argc, char** argv) {
   app.add_option("--experiment", experiment_override,
                  "The experiment file, when it is no longer where the shards recorded it (its "
                  "hash must still match)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
   try {
     std::vector<pe::experiment::JournalContents> journals;
     for (const std::string& d : dirs) {
@@ -428,12 +424,7 @@ int main(int argc, char** argv) {
                  "Play only the episodes whose index in the job order (scenario-major) mod N is "
                  "I-1; merge the shards with pe_experiment merge")
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
   try {
     const auto [shard_index, shard_count] = ParseShard(shard);

@@ -12,11 +12,13 @@
 
 #include <signal.h>
 #include <lcm/lcm-cpp.hpp>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <iostream>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/pe_log/check.hpp"
 #include "tools/pe_log/logged_scenario.hpp"
@@ -132,12 +134,7 @@ int main(int argc, char** argv) {
   CLI::App* record = app.add_subcommand("record", "record every channel (until SIGINT/SIGTERM)");
   record->add_option("file", record_path, "log file to write")->required();
   record->add_option("--lcm-url", record_url, "LCM URL (default: LCM's own)");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
   try {
     if (*summary) return Summary(summary_path);
     if (*record) return Record(record_path, record_url);

@@ -7,6 +7,7 @@
 #include <signal.h>
 #include <sys/signalfd.h>
 #include <unistd.h>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <chrono>
@@ -85,12 +86,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 10000))
       ->capture_default_str();
   app.add_flag("--quiet", quiet, "No start-up line on stderr");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
   if (in_url == out_url) {
     std::cerr << "pe_relay: --in and --out are the same URL '" << in_url << "'\n";
     return pe::kExitBadInput;

@@ -3,6 +3,7 @@
 // the episode's end, ends every process it started (also on Ctrl-C), and prints one JSON line.
 
 #include <signal.h>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <atomic>
@@ -60,12 +61,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout-s", request.wall_timeout_s, "Wall-time limit for the whole episode")
       ->check(CLI::Range(1.0, 86400.0))
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
   if (*seed_opt) request.seed = seed;
   if (request.record && request.work_dir.empty()) {
     std::cerr << "pe_run: --record: needs --work-dir (the folder that keeps the records)\n";

@@ -6,6 +6,7 @@
 // "peak_rss_kb": {kind: kB}, "leaked_processes", "leaked_fds", ...}.
 
 #include <unistd.h>
+#include <optional>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -61,12 +62,7 @@ int main(int argc, char** argv) {
   app.add_option("--timeout-s", timeout_s, "Wall-time limit of one episode [s]")
       ->check(CLI::Range(1.0, 86400.0))
       ->capture_default_str();
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
   std::map<std::string, std::vector<double>> peaks;  // kind -> per-episode peak RSS
   int aborted = 0, failed = 0, leaked_processes = 0;

@@ -19,6 +19,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "tools/pe_log/episode_log.hpp"
 #include "tools/pe_log/logged_scenario.hpp"
@@ -250,12 +251,7 @@ int main(int argc, char** argv) {
   app.add_flag("--no-rays", no_rays, "do not draw the vision rays");
   app.add_flag("--no-trails", no_trails, "do not draw the trails");
   app.add_flag("--no-paths", no_paths, "do not draw best paths, goals and predictions");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : pe::kExitBadInput;
-  }
+  if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
   opt.render.rays = !no_rays;
   opt.render.trails = !no_trails;
   opt.render.paths = !no_paths;
