@@ -20,7 +20,7 @@ endfunction()
 # Process and LCM-URL helpers for tests that start real commands.
 add_library(pe_test_support STATIC support/process.cpp)
 target_include_directories(pe_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(pe_test_support PUBLIC pe_launch)
+target_link_libraries(pe_test_support PUBLIC pe_launch GTest::gtest)
 target_compile_definitions(pe_test_support PRIVATE
   PE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" PE_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
 

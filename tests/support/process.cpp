@@ -1,14 +1,45 @@
 #include "tests/support/process.hpp"
 
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
+#include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include "tools/launch/lcm_port.hpp"
 
 namespace pe::test {
+
+namespace {
+
+// The folders TempDir made in this test program. At exit they are removed when every test passed
+// and kept (for reading) when one failed: a suite run left hundreds behind in /tmp, and a dev
+// machine gathered 14,555 of them (5 GB with logs beside them).
+std::mutex g_temp_dirs_mutex;
+std::vector<std::string>* g_temp_dirs = nullptr;  // never freed: read by the exit handler
+
+void RemoveTempDirsIfPassed() {
+  if (::testing::UnitTest::GetInstance()->Failed()) return;
+  const std::lock_guard<std::mutex> lock(g_temp_dirs_mutex);
+  for (const std::string& dir : *g_temp_dirs) {
+    std::error_code ec;
+    std::filesystem::remove_all(dir, ec);
+  }
+}
+
+void RegisterTempDir(const std::string& dir) {
+  const std::lock_guard<std::mutex> lock(g_temp_dirs_mutex);
+  if (g_temp_dirs == nullptr) {
+    g_temp_dirs = new std::vector<std::string>;
+    std::atexit(RemoveTempDirsIfPassed);
+  }
+  g_temp_dirs->push_back(dir);
+}
+
+}  // namespace
 
 std::string TempDir() {
   // mkdtemp, not pid + counter: a reused pid would find an old run's folder, files and all.
@@ -16,6 +47,7 @@ std::string TempDir() {
   if (mkdtemp(path.data()) == nullptr) {
     throw std::runtime_error("TempDir: mkdtemp failed for " + path);
   }
+  RegisterTempDir(path);
   return path;
 }
 

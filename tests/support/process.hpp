@@ -56,7 +56,8 @@ std::string UniqueLcmUrl();
 std::string BinPath(const std::string& command);
 // Path of a file in the source tree.
 std::string SourcePath(const std::string& relative);
-// A fresh temporary folder for this test.
+// A fresh temporary folder for this test, removed when the test program exits with every test
+// passed (kept when one failed, to be read).
 std::string TempDir();
 
 }  // namespace pe::test
