@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "tests/support/process.hpp"
+#include "tools/launch/child_process.hpp"
 
 namespace pe::test {
 namespace {
@@ -19,13 +20,6 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 const std::string kExperiment = SourcePath("tests/experiment/data/small_experiment.yaml");
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 using Row = std::map<std::string, std::string>;
 
@@ -91,13 +85,13 @@ void CheckShape(const std::string& one) {
     }
     EXPECT_NEAR(pursuer_s, std::stod(r.at("sim_time_s")), 0.2);
   }
-  const std::string md = ReadAll(one + "/table1.md");
+  const std::string md = launch::ReadTextFile(one + "/table1.md");
   EXPECT_NE(md.find("The paper's Table I"), std::string::npos);
   EXPECT_NE(md.find("Wall time of the whole run"), std::string::npos);
 }
 
 void CheckCounts(const std::string& one) {
-  const nlohmann::json table = nlohmann::json::parse(ReadAll(one + "/table1.json"));
+  const nlohmann::json table = nlohmann::json::parse(launch::ReadTextFile(one + "/table1.json"));
   const auto rows = ReadCsv(one + "/episodes.csv");
   ASSERT_EQ(table["scenarios"].size(), 2u);
   for (const auto& s : table["scenarios"]) {
@@ -149,7 +143,8 @@ TEST(Experiment, SmallExperimentEndToEnd) {
     SCOPED_TRACE("table counts");
     CheckCounts(one);
   }
-  EXPECT_EQ(ReadAll(one + "/episodes.csv"), ReadAll(two + "/episodes.csv"))
+  EXPECT_EQ(launch::ReadTextFile(one + "/episodes.csv"),
+            launch::ReadTextFile(two + "/episodes.csv"))
       << "-j 1 and -j 2 played different episodes";
   {
     SCOPED_TRACE("pe_run reproduces a row");

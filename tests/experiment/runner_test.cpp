@@ -15,6 +15,7 @@
 #include <thread>
 
 #include "tests/support/process.hpp"
+#include "tools/launch/child_process.hpp"
 
 namespace pe::test {
 namespace {
@@ -23,13 +24,6 @@ using namespace std::chrono_literals;
 namespace fs = std::filesystem;
 
 const std::string kExperiment = SourcePath("tests/experiment/data/small_experiment.yaml");
-
-std::string ReadAll(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 std::vector<std::string> Lines(const std::string& path) {
   std::vector<std::string> lines;
@@ -95,7 +89,7 @@ TEST(ExperimentJournal, AKilledRunResumesToTheUninterruptedRunsOutputs) {
   const std::size_t kept = Lines(journal).size() - 1;
   ASSERT_GE(kept, 1u);
   ASSERT_LT(kept, 4u) << "the run ended before the kill; nothing left to resume";
-  const std::string before = ReadAll(journal);
+  const std::string before = launch::ReadTextFile(journal);
   // A crash mid-write leaves a torn last line: resume must drop it.
   std::ofstream(journal, std::ios::app) << R"({"index":3,"scenario":"short_2)";
 
@@ -106,7 +100,7 @@ TEST(ExperimentJournal, AKilledRunResumesToTheUninterruptedRunsOutputs) {
                        std::to_string(4 - kept) + " to play"),
             std::string::npos)
       << r.err;
-  const std::string after = ReadAll(journal);
+  const std::string after = launch::ReadTextFile(journal);
   EXPECT_EQ(after.substr(0, before.size()), before) << "resume rewrote journaled episodes";
   const std::vector<std::string> lines = Lines(journal);
   ASSERT_EQ(lines.size(), 5u);
@@ -115,8 +109,10 @@ TEST(ExperimentJournal, AKilledRunResumesToTheUninterruptedRunsOutputs) {
     indices.insert(nlohmann::json::parse(lines[i]).at("index").get<std::size_t>());
   }
   EXPECT_EQ(indices, (std::set<std::size_t>{0, 1, 2, 3})) << "an episode played twice";
-  EXPECT_EQ(ReadAll(killed + "/episodes.csv"), ReadAll(fresh + "/episodes.csv"));
-  EXPECT_EQ(ReadAll(killed + "/table1.csv"), ReadAll(fresh + "/table1.csv"));
+  EXPECT_EQ(launch::ReadTextFile(killed + "/episodes.csv"),
+            launch::ReadTextFile(fresh + "/episodes.csv"));
+  EXPECT_EQ(launch::ReadTextFile(killed + "/table1.csv"),
+            launch::ReadTextFile(fresh + "/table1.csv"));
   EXPECT_TRUE(fs::exists(killed + "/fig6_behaviours.png"));
 
   // Everything is in the journal now: a second resume plays nothing and writes the same.
@@ -124,7 +120,8 @@ TEST(ExperimentJournal, AKilledRunResumesToTheUninterruptedRunsOutputs) {
   ASSERT_EQ(again.exit_code, 0) << again.err;
   EXPECT_NE(again.err.find("4 of 4 episodes are in the journal, 0 to play"), std::string::npos)
       << again.err;
-  EXPECT_EQ(ReadAll(killed + "/episodes.csv"), ReadAll(fresh + "/episodes.csv"));
+  EXPECT_EQ(launch::ReadTextFile(killed + "/episodes.csv"),
+            launch::ReadTextFile(fresh + "/episodes.csv"));
 }
 
 TEST(ExperimentJournal, AResumeOfADifferentRunIsRefusedNamingTheDifference) {
@@ -140,7 +137,7 @@ TEST(ExperimentJournal, AResumeOfADifferentRunIsRefusedNamingTheDifference) {
   EXPECT_EQ(header.at("binary").at("sha256").get<std::string>().size(), 64u);
   EXPECT_EQ(header.at("flags").at("episodes").get<int>(), 1);
   EXPECT_EQ(header.at("flags").at("first-seed").get<int>(), 5);
-  const std::string before = ReadAll(journal);
+  const std::string before = launch::ReadTextFile(journal);
 
   const auto resume = [&](std::vector<std::string> extra) {
     std::vector<std::string> argv = {
@@ -162,7 +159,7 @@ TEST(ExperimentJournal, AResumeOfADifferentRunIsRefusedNamingTheDifference) {
   const RunResult shard = resume({"--shard", "1/2"});
   EXPECT_EQ(shard.exit_code, 2) << shard.err;
   EXPECT_NE(shard.err.find("--shard"), std::string::npos) << shard.err;
-  EXPECT_EQ(ReadAll(journal), before) << "a refused resume touched the journal";
+  EXPECT_EQ(launch::ReadTextFile(journal), before) << "a refused resume touched the journal";
 
   EditHeader(journal, "commit", "", "0123456789ab");
   const RunResult commit = resume({});
@@ -216,8 +213,10 @@ TEST(ExperimentShards, MergedShardsEqualTheUnshardedRunAndBadMergesAreRefused) {
 
   const RunResult m = Merge({s1, s2}, root + "/merged");
   ASSERT_EQ(m.exit_code, 0) << m.err;
-  EXPECT_EQ(ReadAll(root + "/merged/episodes.csv"), ReadAll(whole + "/episodes.csv"));
-  EXPECT_EQ(ReadAll(root + "/merged/table1.csv"), ReadAll(whole + "/table1.csv"));
+  EXPECT_EQ(launch::ReadTextFile(root + "/merged/episodes.csv"),
+            launch::ReadTextFile(whole + "/episodes.csv"));
+  EXPECT_EQ(launch::ReadTextFile(root + "/merged/table1.csv"),
+            launch::ReadTextFile(whole + "/table1.csv"));
   for (const char* f : {"table1.md", "table1.json", "fig5_paths_short_0pct.png",
                         "fig5_paths_short_20pct.png", "fig6_behaviours.png"}) {
     EXPECT_TRUE(fs::exists(root + "/merged/" + f)) << f;
@@ -225,7 +224,8 @@ TEST(ExperimentShards, MergedShardsEqualTheUnshardedRunAndBadMergesAreRefused) {
   // The order of the shards does not matter.
   const RunResult reversed = Merge({s2, s1}, root + "/reversed");
   ASSERT_EQ(reversed.exit_code, 0) << reversed.err;
-  EXPECT_EQ(ReadAll(root + "/reversed/episodes.csv"), ReadAll(whole + "/episodes.csv"));
+  EXPECT_EQ(launch::ReadTextFile(root + "/reversed/episodes.csv"),
+            launch::ReadTextFile(whole + "/episodes.csv"));
 
   const RunResult missing = Merge({s1}, root + "/m1");
   EXPECT_EQ(missing.exit_code, 2) << missing.err;

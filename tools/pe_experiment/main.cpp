@@ -13,6 +13,7 @@
 #include <atomic>
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <mutex>
 #include <optional>
@@ -246,6 +247,19 @@ std::string WriteOutputs(const Inputs& in, const std::vector<EpisodeRecord>& rec
   return md;
 }
 
+// A command's body: bad input ends it with its message and exit 2, any other failure with exit 1.
+int Guarded(const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const pe::InputError& e) {
+    std::cerr << "pe_experiment: " << e.what() << "\n";
+    return pe::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "pe_experiment: " << e.what() << "\n";
+    return 1;
+  }
+}
+
 int ReportFailed(const std::vector<EpisodeRecord>& records, const std::string& failed_root) {
   const auto failed = std::count_if(records.begin(), records.end(),
                                     [](const EpisodeRecord& r) { return r.outcome == "failed"; });
@@ -283,7 +297,7 @@ int MergeMain(int argc, char** argv) {
                  "The experiment file, when it is no longer where the shards recorded it (its "
                  "hash must still match)");
   if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
-  try {
+  return Guarded([&] {
     std::vector<pe::experiment::JournalContents> journals;
     for (const std::string& d : dirs) {
       std::error_code ec;
@@ -374,13 +388,7 @@ int MergeMain(int argc, char** argv) {
     std::cout << md << "\nMerged " << dirs.size() << " shards (" << all.size() << " episodes) into "
               << out_dir << "/.\n";
     return ReportFailed(all, "the shards' failed");
-  } catch (const pe::InputError& e) {
-    std::cerr << "pe_experiment: " << e.what() << "\n";
-    return pe::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "pe_experiment: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
 
 }  // namespace
@@ -426,7 +434,7 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
-  try {
+  return Guarded([&] {
     const auto [shard_index, shard_count] = ParseShard(shard);
     pe::experiment::ExperimentConfig file_config =
         pe::experiment::LoadExperimentConfig(experiment_path);
@@ -565,11 +573,5 @@ int main(int argc, char** argv) {
               << ".png, fig6_behaviours.png) in " << wall_s << " s of wall time with -j " << jobs
               << ".\n";
     return ReportFailed(played, failed_root);
-  } catch (const pe::InputError& e) {
-    std::cerr << "pe_experiment: " << e.what() << "\n";
-    return pe::kExitBadInput;
-  } catch (const std::exception& e) {
-    std::cerr << "pe_experiment: " << e.what() << "\n";
-    return 1;
-  }
+  });
 }
