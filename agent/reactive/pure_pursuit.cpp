@@ -51,7 +51,10 @@ Vec2 CarrotPoint(const Vec2& position, const std::vector<Vec2>& knots, double lo
 Twist PurePursuit(const Pose2& pose, const std::vector<Vec2>& knots, double lookahead_m,
                   const DriveGeometry& g) {
   if (knots.empty()) return {};
-  const Vec2 carrot = CarrotPoint(pose.position(), knots, lookahead_m);
+  return SteerToCarrot(pose, CarrotPoint(pose.position(), knots, lookahead_m), g);
+}
+
+Twist SteerToCarrot(const Pose2& pose, const Vec2& carrot, const DriveGeometry& g) {
   const Vec2 to = carrot - pose.position();
   const double dist = to.norm();
   if (dist < 1e-6) return {};

@@ -14,7 +14,11 @@ namespace pe::agent {
 // The carrot on the polyline pose -> knots[0] -> ... (the last knot when the path is shorter).
 Vec2 CarrotPoint(const Vec2& position, const std::vector<Vec2>& knots, double lookahead_m);
 
-// Twist towards the carrot at up to max_speed_mps; zero when the path is empty.
+// Twist towards a carrot already found: the arc through it at full speed, or a turn in place
+// when it is more than 60 degrees off the heading; zero at the carrot.
+Twist SteerToCarrot(const Pose2& pose, const Vec2& carrot, const DriveGeometry& geometry);
+
+// Twist towards the path's carrot (SteerToCarrot of CarrotPoint); zero when the path is empty.
 Twist PurePursuit(const Pose2& pose, const std::vector<Vec2>& knots, double lookahead_m,
                   const DriveGeometry& geometry);
 

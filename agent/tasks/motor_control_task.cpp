@@ -58,12 +58,11 @@ void MotorControlTask::Run(AgentState& state) {
   } else if ((state.path && !state.path->knots.empty()) || b.goal) {
     const bool on_path = state.path && !state.path->knots.empty();
     reversing = on_path && state.path->reverse_first && state.path->knots.size() >= 2;
-    Twist t = reversing ? ReversePursuit(state.pose, state.path->knots[1], geometry_)
-              : on_path ? PurePursuit(state.pose, state.path->knots, lookahead_m_, geometry_)
-                        : PurePursuit(state.pose, {*b.goal}, lookahead_m_, geometry_);
     steer_to = reversing ? state.path->knots[1]
                : on_path ? CarrotPoint(state.pose.position(), state.path->knots, lookahead_m_)
                          : *b.goal;
+    Twist t = reversing ? ReversePursuit(state.pose, *steer_to, geometry_)
+                        : SteerToCarrot(state.pose, *steer_to, geometry_);
     intent = TwistToWheels(t, geometry_);
     if (have_last_turn_) {
       // Slew-limit the turn rate from the last command actually sent; forward speed is scaled
