@@ -446,6 +446,9 @@ int main(int argc, char** argv) {
     const pe::experiment::ExperimentConfig& config = in.config;
     const std::vector<Job> queue = MakeQueue(config);
     const nlohmann::json header = MakeHeader(config, flags, shard_index, shard_count, queue.size());
+    const auto in_this_shard = [si = shard_index, sc = shard_count](std::size_t k) {
+      return static_cast<int>(k % sc) == si - 1;
+    };
 
     fs::create_directories(out_dir);
     const Setup setup{out_dir + "/episodes_work", out_dir + "/failed", sim_args};
@@ -469,7 +472,7 @@ int main(int argc, char** argv) {
       }
       for (auto& [index, r] : old.records) {
         CheckRecordJob(journal_path, queue, config, index, r);
-        if (static_cast<int>(index % shard_count) != shard_index - 1 || records[index]) {
+        if (!in_this_shard(index) || records[index]) {
           throw pe::InputError(journal_path + ": episode " + r.scenario + " seed " +
                                std::to_string(r.seed) + " is twice in it or not in this shard");
         }
@@ -497,7 +500,7 @@ int main(int argc, char** argv) {
     std::vector<std::size_t> todo;
     std::size_t in_shard = 0;
     for (std::size_t k = 0; k < queue.size(); ++k) {
-      if (static_cast<int>(k % shard_count) != shard_index - 1) continue;
+      if (!in_this_shard(k)) continue;
       ++in_shard;
       if (!records[k]) todo.push_back(k);
     }
