@@ -10,6 +10,7 @@
 #include <optional>
 #include <random>
 
+#include "agent/behaviour/smart_seeding.hpp"
 #include "agent/behaviour/visibility.hpp"
 
 namespace pe::behaviour {

@@ -19,6 +19,7 @@
 
 #include "agent/behaviour/modes.hpp"
 #include "agent/behaviour/prediction.hpp"
+#include "agent/behaviour/smart_seeding.hpp"
 #include "agent/behaviour/visibility.hpp"
 
 namespace pe::behaviour {

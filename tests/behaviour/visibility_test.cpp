@@ -7,6 +7,7 @@
 #include <random>
 
 #include "agent/behaviour/modes.hpp"
+#include "agent/behaviour/smart_seeding.hpp"
 #include "agent/behaviour/visibility.hpp"
 #include "tests/behaviour/test_rooms.hpp"
 
