@@ -13,6 +13,9 @@ namespace pe::fuzz {
 
 PE_FUZZ_TARGET(FuzzScenarioLoader) {
   static const MapData arena = LoadMap(PE_SOURCE_DIR "/maps/arena.yaml");
+  // The seeds name their map as maps/<name>.yaml, beside the scratch file: the source tree's.
+  static const bool maps_linked = LinkScratch("maps", PE_SOURCE_DIR "/maps");
+  PE_FUZZ_CHECK(maps_linked);
   const std::string path = WriteScratch("scenario.yaml", reinterpret_cast<const char*>(data), size);
   try {
     const Scenario s = LoadScenario(path);

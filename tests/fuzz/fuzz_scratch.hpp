@@ -24,4 +24,13 @@ inline std::string WriteScratch(const std::string& name, const char* data, std::
   return path;
 }
 
+// ScratchDir()/name becomes a symbolic link to `target`; false when it cannot be made.
+inline bool LinkScratch(const std::string& name, const std::string& target) {
+  std::error_code ec;
+  const std::filesystem::path link = std::filesystem::path(ScratchDir()) / name;
+  std::filesystem::remove(link, ec);
+  std::filesystem::create_directory_symlink(target, link, ec);
+  return !ec;
+}
+
 }  // namespace pe::fuzz

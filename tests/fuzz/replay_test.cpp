@@ -9,20 +9,25 @@
 #include <sstream>
 
 #include "tests/fuzz/fuzz_entry.hpp"
+#include "tests/fuzz/message_seeds.hpp"
 
 namespace pe::fuzz {
 namespace {
 
 namespace fs = std::filesystem;
 
+std::string ReadCorpusFile(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
 int ReplayAll(const std::string& target, int (*fn)(const std::uint8_t*, std::size_t)) {
   int n = 0;
   const fs::path dir = fs::path(PE_SOURCE_DIR) / "tests/fuzz/corpus" / target;
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::ifstream in(e.path(), std::ios::binary);
-    std::stringstream s;
-    s << in.rdbuf();
-    const std::string bytes = s.str();
+    const std::string bytes = ReadCorpusFile(e.path());
     SCOPED_TRACE(e.path().string());
     fn(reinterpret_cast<const std::uint8_t*>(bytes.data()), bytes.size());
     ++n;
@@ -34,6 +39,19 @@ TEST(FuzzReplay, MapLoader) { EXPECT_GT(ReplayAll("map_loader", FuzzMapLoader), 
 TEST(FuzzReplay, ScenarioLoader) { EXPECT_GT(ReplayAll("scenario_loader", FuzzScenarioLoader), 0); }
 TEST(FuzzReplay, SimCommand) { EXPECT_GT(ReplayAll("sim_command", FuzzSimCommand), 0); }
 TEST(FuzzReplay, AgentFrame) { EXPECT_GT(ReplayAll("agent_frame", FuzzAgentFrame), 0); }
+
+// The message seeds are this build's messages (lcmtypes/README.md, "Version history": the corpus
+// is regenerated in the commit that changes a message, with tools/regen_fuzz_corpus.sh). Seeds of
+// an old version would only exercise the fingerprint check.
+TEST(FuzzReplay, MessageSeedsAreOfTheCurrentMessages) {
+  const fs::path corpus = fs::path(PE_SOURCE_DIR) / "tests/fuzz/corpus";
+  for (const auto& [name, bytes] : MessageSeeds()) {
+    ASSERT_TRUE(fs::exists(corpus / name)) << name << ": run tools/regen_fuzz_corpus.sh";
+    EXPECT_TRUE(ReadCorpusFile(corpus / name) == bytes)
+        << "tests/fuzz/corpus/" << name
+        << " is not what the current messages encode: run tools/regen_fuzz_corpus.sh";
+  }
+}
 
 // Degenerate inputs every target must take.
 TEST(FuzzReplay, EmptyAndTinyInputs) {

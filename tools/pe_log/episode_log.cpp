@@ -3,7 +3,10 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <algorithm>
+#include <cstring>
 #include <filesystem>
+#include <iomanip>
+#include <sstream>
 
 #include "common/input_error.hpp"
 #include "common/lcm_decode.hpp"
@@ -38,7 +41,54 @@ std::int64_t LastOfMap(const Map& m) {
   return t;
 }
 
+std::string Hex(std::uint64_t v) {
+  std::ostringstream s;
+  s << "0x" << std::hex << std::setw(16) << std::setfill('0') << v;
+  return s.str();
+}
+
+// The message type a project channel carries in this build: its name and lcm-gen fingerprint.
+template <typename Msg>
+std::pair<std::string, std::uint64_t> TypeOf() {
+  return {std::string("pe.") + Msg::getTypeName(), static_cast<std::uint64_t>(Msg::getHash())};
+}
+
+std::optional<std::pair<std::string, std::uint64_t>> ChannelType(ChannelKind kind) {
+  switch (kind) {
+    case ChannelKind::kTruth:
+      return TypeOf<pe::world_state_t>();
+    case ChannelKind::kEpisode:
+      return TypeOf<pe::episode_status_t>();
+    case ChannelKind::kProvenance:
+      return TypeOf<pe::provenance_t>();
+    case ChannelKind::kMotor:
+      return TypeOf<pe::motor_command_t>();
+    case ChannelKind::kSensors:
+      return TypeOf<pe::sensor_frame_t>();
+    case ChannelKind::kTelemetry:
+      return TypeOf<pe::agent_telemetry_t>();
+    case ChannelKind::kBelief:
+      return TypeOf<pe::belief_map_t>();
+    case ChannelKind::kOther:
+      break;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
+
+std::optional<std::string> OtherVersion(const std::string& channel, const void* data, int len) {
+  const auto type = ChannelType(ParseChannel(channel).kind);
+  // Shorter than a fingerprint: a corrupt event, which decoding counts, not a version.
+  if (!type || data == nullptr || len < 8) return std::nullopt;
+  std::uint8_t b[8];
+  std::memcpy(b, data, 8);
+  std::uint64_t found = 0;
+  for (const std::uint8_t byte : b) found = (found << 8) | byte;  // LCM writes it big-endian
+  if (found == type->second) return std::nullopt;
+  return "channel " + channel + " holds a " + type->first + " of fingerprint " + Hex(found) +
+         ", and these tools read " + type->first + " of fingerprint " + Hex(type->second);
+}
 
 ChannelName ParseChannel(const std::string& channel) {
   if (channel == "TRUTH") return {ChannelKind::kTruth, ""};
@@ -157,18 +207,34 @@ EpisodeLog ReadEpisodeLog(const std::string& path, bool with_sensors) {
   }
   // Two passes: the episode is the one of the first PROVENANCE, which need not come first.
   std::optional<std::int64_t> nonce;
+  std::string commit;
+  std::optional<std::string> other_version;  // the first event of a type these tools do not know
   std::int64_t events = 0;
   {
     lcm::LogFile file(path, "r");
     if (!file.good()) throw InputError(path + ": cannot open the log file");
     while (const lcm::LogEvent* ev = file.readNextEvent()) {
       ++events;
+      if (!other_version) other_version = OtherVersion(ev->channel, ev->data, ev->datalen);
       if (!nonce && ev->channel == "PROVENANCE") {
-        if (auto p = Decode<pe::provenance_t>(ev->data, ev->datalen)) nonce = p->nonce;
+        if (auto p = Decode<pe::provenance_t>(ev->data, ev->datalen)) {
+          nonce = p->nonce;
+          commit = p->git_commit;
+        }
       }
     }
   }
   if (events == 0) throw InputError(path + ": not an LCM log file (no events could be read)");
+  // Read with other definitions, such messages would be dropped as undecodable and the episode
+  // would look incomplete; the tools of the recording commit read it whole.
+  if (other_version) {
+    const std::string by =
+        nonce ? "at commit " + (commit.empty() ? std::string("(unknown)") : commit) +
+                    " (its PROVENANCE); read it with the tools built from that commit"
+              : "at an unknown commit (its PROVENANCE does not decode with these messages)";
+    throw InputError(path + ": recorded by another version of the messages: " + *other_version +
+                     " (lcmtypes/README.md, \"Version history\"). It was recorded " + by);
+  }
   if (!nonce) {
     throw InputError(path + ": no PROVENANCE message in " + std::to_string(events) +
                      " events (not a log of a pe_sim episode?)");

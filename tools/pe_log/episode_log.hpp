@@ -95,10 +95,15 @@ class EpisodeLog {
   LogCounts counts_;
 };
 
+// For an event of a project channel whose type fingerprint (its first 8 bytes) is not the one
+// of this build's message: what the channel holds and what these tools read. Otherwise nullopt.
+std::optional<std::string> OtherVersion(const std::string& channel, const void* data, int len);
+
 // Reads an lcm-logger file with LCM's log-file API. The episode is the one of the first
 // decodable PROVENANCE message. Throws InputError naming the file when it cannot be opened, holds
-// no events (not an LCM log) or has no PROVENANCE (not a pe_sim episode). `with_sensors` false
-// skips the (large) sensor frames.
+// no events (not an LCM log), holds a message of another version of the messages (OtherVersion;
+// naming the recording commit from PROVENANCE when that decodes) or has no PROVENANCE (not a
+// pe_sim episode). `with_sensors` false skips the (large) sensor frames.
 EpisodeLog ReadEpisodeLog(const std::string& path, bool with_sensors = true);
 
 // The last element whose utime <= t_us in a list sorted by utime, or null.
