@@ -46,6 +46,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)  # the belief message's cells (common/belief_code.hpp)
 include(cmake/OpenCVModules.cmake)
 
 # The git commit goes into every episode's provenance: common/git_commit.hpp, written by

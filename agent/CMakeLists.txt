@@ -48,7 +48,7 @@ target_link_libraries(pe_agent_parts PUBLIC pe_agent_core pe_planner pe_behaviou
 
 # The LCM driver: the hardware boundary.
 add_library(pe_agent_lcm STATIC drivers/lcm_driver.cpp)
-target_link_libraries(pe_agent_lcm PUBLIC pe_agent_core PRIVATE pe_lcmtypes)
+target_link_libraries(pe_agent_lcm PUBLIC pe_agent_core PRIVATE pe_lcmtypes pe_beliefcode)
 
 add_executable(pe_agent main.cpp)
 target_link_libraries(pe_agent PRIVATE pe_agent_lcm pe_agent_parts CLI11::CLI11)

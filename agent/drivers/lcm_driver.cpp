@@ -13,9 +13,9 @@
 #include <thread>
 
 #include "agent/scheduler.hpp"
+#include "common/belief_code.hpp"
 #include "common/input_error.hpp"
 #include "common/lcm_decode.hpp"
-#include "common/rle.hpp"
 
 namespace pe::agent {
 namespace {
@@ -230,19 +230,10 @@ void LcmDriver::PublishTelemetry() {
 void LcmDriver::PublishBelief() {
   const AgentState& s = fw_.state();
   const OccupancyGrid& g = s.belief;
-  pe::belief_map_t m;
+  pe::belief_map_t m = EncodeBelief(g);
   m.nonce = s.frame.nonce;
   m.utime = s.frame.utime_us;
   m.robot_id = fw_.config().robot_id;
-  m.width = g.width();
-  m.height = g.height();
-  m.resolution_m = g.resolution_m();
-  m.origin_x = g.origin().x();
-  m.origin_y = g.origin().y();
-  CellRuns runs = EncodeRuns(g);
-  m.num_runs = static_cast<int32_t>(runs.lengths.size());
-  m.run_len = std::move(runs.lengths);
-  m.run_value = std::move(runs.values);
   lcm_->publish(belief_channel_, &m);
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The agent's LCM driver: the only place in agent/ that knows LCM. Subscribes to nothing but
 // SENSORS_<id>, converts frames to the HAL struct, hands them to the firmware, and publishes
-// MOTOR_<id>, TELEMETRY_<id> (agent_telemetry_t) and BELIEF_<id> (belief_map_t, run-length
-// coded). Holds the watchdog (monotonic clock: the hardware boundary).
+// MOTOR_<id>, TELEMETRY_<id> (agent_telemetry_t) and BELIEF_<id> (belief_map_t, deflated:
+// common/belief_code.hpp). Holds the watchdog (monotonic clock: the hardware boundary).
 
 #include <functional>
 #include <memory>

@@ -5,7 +5,8 @@ option(PE_FUZZ "Build the libFuzzer programs (needs clang)" OFF)
 
 set(PE_FUZZ_SOURCES fuzz_map_loader.cpp fuzz_scenario_loader.cpp fuzz_sim_command.cpp
                     fuzz_agent_frame.cpp)
-set(PE_FUZZ_LIBS pe_mapio pe_common pe_simcore pe_agent_core pe_agent_parts pe_lcmtypes)
+set(PE_FUZZ_LIBS pe_mapio pe_common pe_simcore pe_agent_core pe_agent_parts pe_lcmtypes
+  pe_beliefcode)
 set(PE_FUZZ_DEFS PE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 add_library(pe_fuzz_targets STATIC ${PE_FUZZ_SOURCES})

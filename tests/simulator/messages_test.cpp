@@ -141,12 +141,10 @@ TEST(Messages, TelemetryAndBeliefMap) {
   pe::belief_map_t b{};
   b.width = 2;
   b.height = 1;
-  b.num_runs = 2;
-  b.run_len = {1, 1};
-  b.run_value = {pe::belief_map_t::CELL_FREE, pe::belief_map_t::CELL_OCCUPIED};
+  b.num_bytes = 3;
+  b.cells_zlib = {0x78, 0x9c, 0x01};  // the bytes as they are: common/belief_code.hpp reads them
   const auto rb = RoundTrip(b);
-  EXPECT_EQ(rb.run_len, b.run_len);
-  EXPECT_EQ(rb.run_value, b.run_value);
+  EXPECT_EQ(rb.cells_zlib, b.cells_zlib);
 }
 
 }  // namespace

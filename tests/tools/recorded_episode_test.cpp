@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-#include "common/rle.hpp"
+#include "common/belief_code.hpp"
 #include "tests/support/process.hpp"
 #include "tools/pe_log/episode_log.hpp"
 #include "tools/pe_log/logged_scenario.hpp"
@@ -267,9 +267,9 @@ TEST_F(RecordedEpisode, BeliefPanesShowObstaclesWhereEachAgentSawThem) {
   const auto belief = [&](const std::string& id) {
     const pe::belief_map_t* b = logs::LastAtOrBefore(log.beliefs().at(id), end);
     EXPECT_NE(b, nullptr) << id;
-    OccupancyGrid g(b->width, b->height, b->resolution_m, Vec2(b->origin_x, b->origin_y));
-    EXPECT_TRUE(DecodeRuns(CellRuns{b->run_len, b->run_value}, g));
-    return g;
+    std::optional<OccupancyGrid> g = DecodeBelief(*b);
+    EXPECT_TRUE(g) << id;
+    return g.value_or(OccupancyGrid());
   };
   const OccupancyGrid pursuer = belief("P1");
   const OccupancyGrid evader = belief("E1");

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "common/rle.hpp"
+#include "common/belief_code.hpp"
 
 namespace pe::view {
 namespace {
@@ -190,9 +190,9 @@ void Renderer::DrawBelief(const logs::EpisodeLog& log, const std::string& robot_
   const cv::Point offset(-pane.x, -pane.y);
   const auto px = [&](double x, double y) { return Pt(ToPane(Vec2(x, y), pane)) + offset; };
   const pe::belief_map_t* b = LastOf(log.beliefs(), robot_id, t_us);
-  if (b != nullptr && b->width > 0 && b->height > 0 && b->resolution_m > 0.0) {
-    OccupancyGrid grid(b->width, b->height, b->resolution_m, Vec2(b->origin_x, b->origin_y));
-    if (DecodeRuns(CellRuns{b->run_len, b->run_value}, grid)) {
+  if (b != nullptr) {
+    if (const std::optional<OccupancyGrid> belief = DecodeBelief(*b)) {
+      const OccupancyGrid& grid = *belief;
       // Several cells per pane pixel: occupied wins over free, free over unknown, so that
       // one-cell walls survive the reduction.
       cv::Mat rank(img.size(), CV_8U, cv::Scalar(0));
