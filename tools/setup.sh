@@ -17,7 +17,7 @@ PACKAGES=(build-essential cmake pkg-config git
   liblcm-dev liblcm-bin libglib2.0-dev libeigen3-dev libyaml-cpp-dev libcli11-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev libopencv-highgui-dev
   libopencv-videoio-dev libpng-dev libjpeg-dev zlib1g-dev nlohmann-json3-dev libgtest-dev libgmock-dev libbenchmark-dev iproute2
-  clang libclang-rt-14-dev)
+  clang libclang-rt-14-dev parallel)
 if [ "${1:-}" = "--java" ]; then PACKAGES+=(liblcm-java default-jdk-headless); fi
 missing=()
 for p in "${PACKAGES[@]}"; do

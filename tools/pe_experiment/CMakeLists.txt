@@ -1,4 +1,4 @@
-add_library(pe_experiment_lib STATIC episode_record.cpp experiment_config.cpp figures.cpp journal.cpp
+add_library(pe_experiment_lib STATIC emit.cpp episode_record.cpp experiment_config.cpp figures.cpp journal.cpp
   report.cpp stats.cpp)
 target_include_directories(pe_experiment_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pe_experiment_lib PUBLIC pe_common pe_mapio opencv::imgproc opencv::imgcodecs

@@ -4,6 +4,8 @@
 // journals each finished episode at once (journal.hpp), and writes Table I, Fig. 5, Fig. 6 and
 // episodes.csv into the output folder.
 // pe_experiment merge DIR... --out DIR: the same outputs from several shards' journals.
+// pe_experiment ... --emit slurm|parallel --shards N: scripts that run the shards on a Slurm job
+// array or with GNU parallel over ssh hosts, then merge them (emit.hpp).
 
 #include <signal.h>
 #include <unistd.h>
@@ -27,6 +29,7 @@
 #include "common/scenario.hpp"
 #include "tools/launch/child_process.hpp"
 #include "tools/launch/episode.hpp"
+#include "tools/pe_experiment/emit.hpp"
 #include "tools/pe_experiment/episode_record.hpp"
 #include "tools/pe_experiment/experiment_config.hpp"
 #include "tools/pe_experiment/figures.hpp"
@@ -391,6 +394,40 @@ int MergeMain(int argc, char** argv) {
   });
 }
 
+// --emit: writes the engine's scripts (emit.hpp) and says what it wrote and how to start them.
+int Emit(const std::string& engine, int shards, std::size_t jobs_total, const std::string& sshlogin,
+         int jobs, const std::string& experiment_path, const std::string& out_dir,
+         const std::string& name, std::vector<std::string> run_args) {
+  if (static_cast<std::size_t>(shards) > jobs_total) {
+    throw pe::InputError("--shards " + std::to_string(shards) + ": the run has only " +
+                         std::to_string(jobs_total) +
+                         " episodes (scenarios x episodes); a shard would play none");
+  }
+  if (engine == "slurm" && !sshlogin.empty()) {
+    throw pe::InputError("--sshlogin is for --emit parallel (Slurm picks the nodes)");
+  }
+  pe::experiment::EmitRequest r;
+  r.engine = engine;
+  r.shards = shards;
+  // Absolute paths: the scripts run from anywhere (a Slurm node, an ssh host's home).
+  fs::path out = fs::absolute(out_dir).lexically_normal();
+  if (!out.has_filename()) out = out.parent_path();
+  r.out_dir = out.string();
+  r.binary = fs::canonical("/proc/self/exe").string();
+  r.experiment = fs::absolute(experiment_path).lexically_normal().string();
+  r.job_name = "pe_" + std::regex_replace(name, std::regex("[^A-Za-z0-9_-]"), "_");
+  r.run_args = std::move(run_args);
+  r.jobs = jobs;
+  r.sshlogin = sshlogin.empty() ? ":" : sshlogin;
+  const std::vector<std::string> files = pe::experiment::EmitScripts(r);
+  std::cout << "Wrote " << Join(files, ", ") << " (" << shards << " shards into " << r.out_dir
+            << "/shard_I/, merged into " << r.out_dir << "/).\nStart: bash " << files.front()
+            << (engine == "slurm" ? " [sbatch options, e.g. --partition=P]"
+                                  : " [GNU parallel options]")
+            << "\n";
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -406,9 +443,9 @@ int main(int argc, char** argv) {
   std::string shard = "1/1";
   std::vector<std::string> sets;
   app.add_option("experiment", experiment_path, "Experiment YAML file")->capture_default_str();
-  app.add_option("-j,--jobs", jobs, "Episodes in parallel")
-      ->check(CLI::Range(1, 256))
-      ->capture_default_str();
+  CLI::Option* jobs_option = app.add_option("-j,--jobs", jobs, "Episodes in parallel")
+                                 ->check(CLI::Range(1, 256))
+                                 ->capture_default_str();
   app.add_option("--out", out_dir, "Output folder")->capture_default_str();
   app.add_option("--episodes", episodes, "Episodes per scenario (default: the file's)")
       ->check(CLI::Range(1, 100000));
@@ -425,13 +462,34 @@ int main(int argc, char** argv) {
                  "Extra pe_sim flag for every episode, e.g. --sim-arg=--test-crash-at-tick "
                  "--sim-arg=100 (repeatable)")
       ->allow_extra_args(false);
-  app.add_flag("--resume", resume,
-               "Go on from --out's journal: play only the episodes not in it (refused when the "
-               "experiment file, the commit, the binaries or the result flags differ)");
-  app.add_option("--shard", shard,
-                 "Play only the episodes whose index in the job order (scenario-major) mod N is "
-                 "I-1; merge the shards with pe_experiment merge")
-      ->capture_default_str();
+  CLI::Option* resume_option =
+      app.add_flag("--resume", resume,
+                   "Go on from --out's journal: play only the episodes not in it (refused when the "
+                   "experiment file, the commit, the binaries or the result flags differ)");
+  CLI::Option* shard_option =
+      app.add_option("--shard", shard,
+                     "Play only the episodes whose index in the job order (scenario-major) mod N "
+                     "is I-1; merge the shards with pe_experiment merge")
+          ->capture_default_str();
+  std::string emit;
+  int emit_shards = 0;
+  std::vector<std::string> sshlogins;
+  CLI::Option* emit_option =
+      app.add_option("--emit", emit,
+                     "Play nothing; write scripts that run --shards N shards of this command on "
+                     "a Slurm job array (slurm) or with GNU parallel (parallel), then merge them "
+                     "into --out")
+          ->check(CLI::IsMember({"slurm", "parallel"}));
+  CLI::Option* shards_option =
+      app.add_option("--shards", emit_shards, "Number of shards for --emit")
+          ->check(CLI::Range(1, 100000));
+  CLI::Option* sshlogin_option = app.add_option(
+      "--sshlogin", sshlogins,
+      "--emit parallel: GNU parallel's hosts, e.g. :,node1,alice@node2 (repeatable; default : "
+      "is this machine)");
+  emit_option->needs(shards_option)->excludes(resume_option)->excludes(shard_option);
+  shards_option->needs(emit_option);
+  sshlogin_option->needs(emit_option);
   if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
   return Guarded([&] {
@@ -445,6 +503,21 @@ int main(int argc, char** argv) {
     const Inputs in = LoadInputs(BuildConfig(experiment_path, flags));
     const pe::experiment::ExperimentConfig& config = in.config;
     const std::vector<Job> queue = MakeQueue(config);
+    if (!emit.empty()) {
+      // The inputs are loaded above, so that bad ones stop here rather than in every shard.
+      std::vector<std::string> run_args;
+      if (jobs_option->count() > 0) run_args.push_back("--jobs=" + std::to_string(jobs));
+      if (episodes > 0) run_args.push_back("--episodes=" + std::to_string(episodes));
+      if (first_seed >= 0) run_args.push_back("--first-seed=" + std::to_string(first_seed));
+      for (const std::string& kv : sets) run_args.push_back("--set=" + kv);
+      if (no_prediction) run_args.push_back("--no-prediction");
+      if (no_smart_seeding) run_args.push_back("--no-smart-seeding");
+      if (no_flee) run_args.push_back("--no-flee");
+      for (const std::string& a : sim_args) run_args.push_back("--sim-arg=" + a);
+      return Emit(emit, emit_shards, queue.size(), Join(sshlogins, ","),
+                  jobs_option->count() > 0 ? jobs : 0, experiment_path, out_dir, config.name,
+                  run_args);
+    }
     const nlohmann::json header = MakeHeader(config, flags, shard_index, shard_count, queue.size());
     const auto in_this_shard = [si = shard_index, sc = shard_count](std::size_t k) {
       return static_cast<int>(k % sc) == si - 1;
