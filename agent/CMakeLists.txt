@@ -10,6 +10,7 @@ endforeach()
 # config, watchdog logic, firmware). Tests and benchmarks link this.
 add_library(pe_agent_core STATIC
   config.cpp
+  settings_schema.cpp
   diff_drive.cpp
   firmware.cpp
   frame_gate.cpp

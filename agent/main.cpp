@@ -2,6 +2,8 @@
 //   pe_agent --role pursuer|evader --id ID --config FILE [--policy parked|line|circle]
 //            [--lcm-url URL] [--summary-out FILE] [--quiet]
 //   pe_agent --config FILE --print-config   (every setting as it would run, as YAML; exit 0)
+//   pe_agent --print-settings-table agent|planner   (the settings schema as docs/DESIGN.md's
+//                                                    Markdown table, sections 13 and 11.7; exit 0)
 // Without --policy the role's behaviour layer and the evolutionary planner drive the robot.
 // Bad flags or a bad configuration: a message naming it, exit 2. SIGINT/SIGTERM: zero command,
 // exit 0. --summary-out: at any exit after start-up (signal, watchdog, LCM failure) the run's
@@ -19,6 +21,7 @@
 #include "agent/firmware.hpp"
 #include "agent/parts.hpp"
 #include "agent/policies/policy.hpp"
+#include "agent/settings_schema.hpp"
 #include "agent/summary.hpp"
 #include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
@@ -66,9 +69,18 @@ int main(int argc, char** argv) {
   app.add_flag("--print-config", print_config,
                "print every setting of --config as it would run (defaults filled in), as YAML "
                "that loads back, and exit");
+  std::string settings_table;
+  app.add_option("--print-settings-table", settings_table,
+                 "print the settings schema as a Markdown table and exit: agent (every setting, "
+                 "docs/DESIGN.md section 13) or planner (the planner library's, section 11.7)")
+      ->check(CLI::IsMember({"agent", "planner"}));
   if (const std::optional<int> code = pe::ParseCommandLine(app, argc, argv)) return *code;
 
   try {
+    if (!settings_table.empty()) {
+      std::cout << (settings_table == "agent" ? AgentSettingsTable() : PlannerSettingsTable());
+      return 0;
+    }
     if (print_config) {
       if (config_file.empty()) throw pe::InputError("--print-config needs --config FILE");
       const AgentConfig config = LoadAgentConfig(config_file);

@@ -8,59 +8,79 @@
 namespace pe::planner {
 namespace {
 
-using IntField = PlannerIntField;
-using DoubleField = PlannerDoubleField;
+using S = PlannerSettings;
 
-constexpr IntField kIntFields[] = {
-    {"population", &PlannerSettings::population, 2, 256},
-    {"max_knots", &PlannerSettings::max_knots, 3, 32},
-    {"initial_knots_max", &PlannerSettings::initial_knots_max, 0, 8},
-    {"flee_knots", &PlannerSettings::flee_knots, 1, 8},
-    {"route_interval_cycles", &PlannerSettings::route_interval_cycles, 0, 1000000},
-};
-
-const DoubleField kDoubleFields[] = {
-    {"collision_weight", &PlannerSettings::collision_weight, 0.0, 1e6},
-    {"arc_weight", &PlannerSettings::arc_weight, -100.0, 100.0},
-    {"penetration_weight", &PlannerSettings::penetration_weight, 0.0, 1e6},
-    {"clearance_margin_m", &PlannerSettings::clearance_margin_m, 0.0, 0.2},
-    {"small_step_m", &PlannerSettings::small_step_m, 1e-4, 2.0},
-    {"large_step_m", &PlannerSettings::large_step_m, 1e-3, 20.0},
-    {"insert_offset_m", &PlannerSettings::insert_offset_m, 0.0, 20.0},
-    {"min_knot_spacing_m", &PlannerSettings::min_knot_spacing_m, 0.0, 2.0},
-    {"repair_step_m", &PlannerSettings::repair_step_m, 1e-3, 5.0},
-    {"repair_growth", &PlannerSettings::repair_growth, 1.0, 10.0},
-    {"repair_memory_radius_m", &PlannerSettings::repair_memory_radius_m, 0.0, 50.0},
-    {"credit_decay", &PlannerSettings::credit_decay, 0.0, 0.999999},
-    {"min_op_probability", &PlannerSettings::min_op_probability, 0.0, 0.09},
-    {"walk_probability", &PlannerSettings::walk_probability, 0.0, 0.5},
-    {"niche_radius_m", &PlannerSettings::niche_radius_m, 0.0, 20.0},
-    {"knot_reached_m", &PlannerSettings::knot_reached_m, 0.0, 5.0},
-    {"switch_heading_rad", &PlannerSettings::switch_heading_rad, 0.0, kPi},
-    {"switch_margin_m", &PlannerSettings::switch_margin_m, 0.0, 100.0},
-    {"max_reverse_m", &PlannerSettings::max_reverse_m, 0.0, 5.0},
-    {"start_escape_m", &PlannerSettings::start_escape_m, 0.0, 5.0},
-    {"start_escape_step_m", &PlannerSettings::start_escape_step_m, 0.01, 1.0},
+// In the order the agent configuration prints them (integers first, as before the table had
+// meanings), so that --print-config output stays as it was.
+constexpr PlannerField kFields[] = {
+    {"population", "", "paths", &S::population, nullptr, 2, 256, false, 16, "paths kept"},
+    {"max_knots", "", "knots", &S::max_knots, nullptr, 3, 32, false, 24,
+     "knots per path incl. start and goal"},
+    {"initial_knots_max", "", "knots", &S::initial_knots_max, nullptr, 0, 8, false, 3,
+     "random interior knots of an initial path"},
+    {"flee_knots", "", "knots", &S::flee_knots, nullptr, 1, 8, false, 2,
+     "knots the flee term looks at"},
+    {"route_interval_cycles", "", "cycles", &S::route_interval_cycles, nullptr, 0, 1000000, false,
+     200, "cycles between grid route searches while no path held is feasible (0: off)"},
+    {"collision_weight", "C_w", "m", nullptr, &S::collision_weight, 0, 1e6, false, 10.0,
+     "F added per collision"},
+    {"arc_weight", "A_w", "", nullptr, &S::arc_weight, -100, 100, false, 0.02,
+     "F per metre of apex arc"},
+    {"penetration_weight", "P_w", "", nullptr, &S::penetration_weight, 0, 1e6, false, 1.0,
+     "F per metre inside obstacles (colliding paths)"},
+    {"clearance_margin_m", "", "m", nullptr, &S::clearance_margin_m, 0, 0.2, false, 0.05,
+     "room kept beyond the robot's exact swept footprint (path following cuts corners by about "
+     "this much)"},
+    {"small_step_m", "", "m", nullptr, &S::small_step_m, 1e-4, 2, false, 0.05,
+     "σ of a small knot perturbation"},
+    {"large_step_m", "", "m", nullptr, &S::large_step_m, 1e-3, 20, false, 0.6,
+     "σ of a large knot perturbation"},
+    {"insert_offset_m", "", "m", nullptr, &S::insert_offset_m, 0, 20, false, 0.3,
+     "σ of an inserted knot's sideways offset"},
+    {"min_knot_spacing_m", "", "m", nullptr, &S::min_knot_spacing_m, 0, 2, false, 0.05,
+     "no knot is inserted into a shorter segment"},
+    {"repair_step_m", "", "m", nullptr, &S::repair_step_m, 1e-3, 5, false, 0.1,
+     "first push beyond the needed clearance"},
+    {"repair_growth", "", "", nullptr, &S::repair_growth, 1, 10, false, 1.5,
+     "a remembered repair pushes this much further"},
+    {"repair_memory_radius_m", "", "m", nullptr, &S::repair_memory_radius_m, 0, 50, false, 1.5,
+     "a collision this close to a remembered one reuses its repair"},
+    {"credit_decay", "", "", nullptr, &S::credit_decay, 0, 1, true, 0.98,
+     "operator credit decay per use"},
+    {"min_op_probability", "", "", nullptr, &S::min_op_probability, 0, 0.09, false, 0.03,
+     "floor of each of the 10 operators chosen by credit"},
+    {"walk_probability", "", "", nullptr, &S::walk_probability, 0, 0.5, false, 0.01,
+     "share of cycles that build a path by a walk"},
+    {"niche_radius_m", "", "m", nullptr, &S::niche_radius_m, 0, 20, false, 1.0,
+     "paths whose sample points all lie this close are one niche (0: no niching)"},
+    {"knot_reached_m", "", "m", nullptr, &S::knot_reached_m, 0, 5, false, 0.1,
+     "a knot this close to the robot drops out"},
+    {"switch_heading_rad", "", "rad", nullptr, &S::switch_heading_rad, 0, kPi, false, 0.1,
+     "first-segment turn that counts as a jerky switch"},
+    {"switch_margin_m", "", "m", nullptr, &S::switch_margin_m, 0, 100, false, 1.0,
+     "F a jerky switch must gain (5 cm sent robots back and forth between two ways round of "
+     "about equal length)"},
+    {"max_reverse_m", "", "m", nullptr, &S::max_reverse_m, 0, 5, false, 1.0,
+     "longest first segment driven backwards when the robot cannot turn onto it (0: never)"},
+    {"start_escape_m", "", "m", nullptr, &S::start_escape_m, 0, 5, false, 1.0,
+     "when the robot cannot turn onto the best path where it stands, spots this far along its "
+     "heading (ahead; behind up to max_reverse_m) are tried as a new first knot (0: never)"},
+    {"start_escape_step_m", "", "m", nullptr, &S::start_escape_step_m, 0.01, 1, false, 0.05,
+     "spacing of those spots"},
 };
 
 }  // namespace
 
-std::span<const PlannerIntField> PlannerIntFields() { return kIntFields; }
-std::span<const PlannerDoubleField> PlannerDoubleFields() { return kDoubleFields; }
+std::span<const PlannerField> PlannerFields() { return kFields; }
 
 void ValidatePlannerSettings(const PlannerSettings& s, const std::string& where) {
-  const auto fail = [&](const char* name, double v, double lo, double hi) {
+  for (const PlannerField& f : kFields) {
+    const double v = f.Get(s);
+    if (f.InRange(v)) continue;
     std::ostringstream msg;
-    msg << where << ": " << name << ": value " << v << " is outside [" << lo << ", " << hi << "]";
+    msg << where << ": " << f.name << ": value " << v << " is outside [" << f.min << ", " << f.max
+        << (f.max_open ? ")" : "]");
     throw InputError(msg.str());
-  };
-  for (const IntField& f : kIntFields) {
-    const int v = s.*f.member;
-    if (v < f.min || v > f.max) fail(f.name, v, f.min, f.max);
-  }
-  for (const DoubleField& f : kDoubleFields) {
-    const double v = s.*f.member;
-    if (!(v >= f.min && v <= f.max)) fail(f.name, v, f.min, f.max);
   }
 }
 

@@ -1,6 +1,7 @@
 #pragma once
-// Settings of the evolutionary path planner. Every field has its unit, range and default;
-// ValidatePlannerSettings enforces the ranges (the agent configuration sets the planner's fields).
+// Settings of the evolutionary path planner. PlannerFields() gives every field's unit, range,
+// default and meaning; ValidatePlannerSettings enforces the ranges (the agent configuration sets
+// the planner's fields).
 
 #include <span>
 #include <string>
@@ -64,22 +65,28 @@ struct PlannerSettings {
   double start_escape_step_m = 0.05;  // [0.01, 1] [m]
 };
 
-// Every field with its name (the YAML key) and range: the one table that loading, printing and
-// validation go through.
-struct PlannerDoubleField {
+// One planner setting: its name (the YAML key under planner.), the paper's symbol, unit, range,
+// default and meaning. This table is the one definition that loading, printing, validation and the
+// table of docs/DESIGN.md section 11.7 come from (agent/settings_schema.hpp joins it to the agent's
+// own settings); the default must equal the field's initializer above (tested).
+struct PlannerField {
   const char* name;
-  double PlannerSettings::*member;
+  const char* symbol;                      // the paper's name ("C_w"), or ""
+  const char* unit;                        // "m", "paths", ...; "" for a pure number
+  int PlannerSettings::*int_member;        // exactly one of the two members is set
+  double PlannerSettings::*double_member;  //
   double min;
   double max;
+  bool max_open;  // the range excludes max (credit_decay: [0, 1))
+  double default_value;
+  const char* meaning;
+
+  bool InRange(double v) const { return v >= min && (max_open ? v < max : v <= max); }
+  double Get(const PlannerSettings& s) const {
+    return int_member ? s.*int_member : s.*double_member;
+  }
 };
-struct PlannerIntField {
-  const char* name;
-  int PlannerSettings::*member;
-  int min;
-  int max;
-};
-std::span<const PlannerIntField> PlannerIntFields();
-std::span<const PlannerDoubleField> PlannerDoubleFields();
+std::span<const PlannerField> PlannerFields();
 
 // Throws InputError("<where>: <field>: ...") when a field is out of range.
 void ValidatePlannerSettings(const PlannerSettings& s, const std::string& where = "planner");

@@ -88,51 +88,11 @@ TEST(AgentConfig, EveryPlannerSettingIsReadWithItsRange) {
   EXPECT_EQ(s.population, planner::PlannerSettings{}.population);  // the rest keep the defaults
   // Every field of the library's table is printed, so --set finds it.
   const std::string yaml = AgentConfigToYaml(c);
-  for (const auto& f : planner::PlannerIntFields()) {
-    EXPECT_NE(yaml.find(std::string("  ") + f.name + ":"), std::string::npos) << f.name;
-  }
-  for (const auto& f : planner::PlannerDoubleFields()) {
+  for (const auto& f : planner::PlannerFields()) {
     EXPECT_NE(yaml.find(std::string("  ") + f.name + ":"), std::string::npos) << f.name;
   }
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nplanner: {walk_probability: 0.9}"),
             "a.yaml: planner.walk_probability: value 0.9 is outside [0, 0.5]");
-}
-
-// Every setting the agent prints (--print-config) is documented in docs/DESIGN.md, as
-// `section.key` or, in a grouped row or the planner's table, as `key`: the docs cannot fall behind
-// a new setting.
-TEST(AgentConfig, EverySettingIsInTheDesignDocument) {
-  std::ifstream in(test::SourcePath("docs/DESIGN.md"));
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string doc = ss.str();
-  ASSERT_GT(doc.size(), 10000u);
-  AgentConfig c;
-  c.role = Role::kEvader;
-  c.robot_id = "E1";
-  c.goal = GoalConfig{};
-  std::istringstream yaml(AgentConfigToYaml(c));
-  std::string section;
-  int keys = 0;
-  for (std::string line; std::getline(yaml, line);) {
-    const std::size_t colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    if (line[0] != ' ') {
-      section = line.substr(0, colon);
-      if (colon + 1 < line.size()) {  // a top-level value, such as the seed
-        EXPECT_NE(doc.find("`" + section + "`"), std::string::npos) << section;
-      }
-      continue;
-    }
-    const std::size_t start = line.find_first_not_of(' ');
-    if (start != 2) continue;  // a key of a nested flow map is its parent's business
-    const std::string key = line.substr(start, colon - start);
-    ++keys;
-    EXPECT_TRUE(doc.find("`" + section + "." + key + "`") != std::string::npos ||
-                doc.find("`" + key + "`") != std::string::npos)
-        << section << "." << key << " is not in docs/DESIGN.md";
-  }
-  EXPECT_GT(keys, 60);
 }
 
 TEST(AgentConfig, BadFieldsAreNamed) {
@@ -140,7 +100,7 @@ TEST(AgentConfig, BadFieldsAreNamed) {
   EXPECT_EQ(ErrorOf("robot: {id: p, role: cat}"),
             "a.yaml: robot.role: expected 'pursuer' or 'evader', got 'cat'");
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer, max_wheel_speed_mps: -1}"),
-            "a.yaml: robot.max_wheel_speed_mps: value -1 is outside [1e-09, 20]");
+            "a.yaml: robot.max_wheel_speed_mps: value -1 is outside (0, 20]");
   EXPECT_EQ(ErrorOf("robot: {id: e, role: evader}"),
             "a.yaml: goal: missing required field (the evader must know its goal)");
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\ngoal: {x_m: 1, y_m: 1}"),
@@ -150,7 +110,7 @@ TEST(AgentConfig, BadFieldsAreNamed) {
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nseed: -3"),
             "a.yaml: seed: expected an unsigned 64-bit integer, got '-3'");
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\ntiming: {tick_hz: 0}"),
-            "a.yaml: timing.tick_hz: value 0 is outside [1e-09, 1000]");
+            "a.yaml: timing.tick_hz: value 0 is outside (0, 1000]");
   EXPECT_EQ(ErrorOf("robot: {id: p, role: pursuer}\nbehaviour: {pursuer_kind: smart}"),
             "a.yaml: behaviour.pursuer_kind: expected 'paper' or 'naive', got 'smart'");
   EXPECT_EQ(ErrorOf("robot: {id: e, role: evader}\ngoal: {x_m: 1, y_m: 1}\n"

@@ -112,6 +112,7 @@ std::vector<Row> Rows() {
        {"--role", "evader", "--id", "E1", "--config", "@typoagent.yaml"},
        "behaviour.evdae: unknown key (did you mean 'evade'?)"},
       {"pe_agent", {"--role", "evader", "--id", "E1", "--config", "@arena", "--bogus"}, "--bogus"},
+      {"pe_agent", {"--print-settings-table", "chairs"}, "--print-settings-table"},
       // pe_run
       {"pe_run", {}, "scenario"},
       {"pe_run", {"@missing"}, "@missing"},
@@ -124,6 +125,9 @@ std::vector<Row> Rows() {
       {"pe_run", {"@arena", "--timeout-s", "0"}, "--timeout-s"},
       {"pe_run", {"@arena", "--set", "novalue"}, "novalue"},
       {"pe_run", {"@arena", "--set", "planner.no_such_key=3"}, "no_such_key"},
+      {"pe_run",
+       {"@arena", "--set", "planner.populaton=3"},
+       "planner.populaton: no such agent setting (did you mean 'planner.population'?)"},
       {"pe_run", {"@arena", "--pursuer-policy", "dance"}, "--pursuer-policy"},
       // pe_experiment
       {"pe_experiment", {"@missing"}, "@missing"},

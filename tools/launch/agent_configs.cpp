@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "agent/config.hpp"
+#include "agent/settings_schema.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 #include "common/scenario.hpp"
@@ -59,13 +60,24 @@ std::string ApplyOverrides(const std::string& yaml_text,
     if (dot == std::string::npos || dot == 0 || dot + 1 == path.size()) {
       throw InputError("--set " + path + ": expected section.key=value");
     }
-    const std::string section = path.substr(0, dot);
-    const std::string key = path.substr(dot + 1);
-    if (!root[section] || !root[section].IsMap() || !root[section][key]) {
-      throw InputError("--set " + path + ": no such agent setting");
+    if (!agent::FindSetting(path)) {
+      const std::string near = agent::NearestSettingKey(path);
+      throw InputError("--set " + path + ": no such agent setting" +
+                       (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    // The mapping that holds it ("sensors.range_left.max_m" lies in a nested one).
+    YAML::Node holder = root;
+    std::string key = path;
+    for (std::size_t d = key.find('.'); d != std::string::npos; d = key.find('.')) {
+      const YAML::Node next = holder[key.substr(0, d)];
+      if (!next || !next.IsMap()) {
+        throw InputError("--set " + path + ": not in this agent's configuration");
+      }
+      holder.reset(next);
+      key = key.substr(d + 1);
     }
     try {
-      root[section][key] = YAML::Load(value);
+      holder[key] = YAML::Load(value);
     } catch (const YAML::Exception& e) {
       throw InputError("--set " + path + ": not a YAML value: " + value);
     }
