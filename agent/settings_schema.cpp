@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "common/yaml_fields.hpp"
 
@@ -381,15 +382,16 @@ std::string RangeCell(const Setting& s) {
   return "";
 }
 
+std::string ValueText(const SettingValue& v) {
+  if (const double* d = std::get_if<double>(&v)) return FormatNumber(*d);
+  if (const bool* b = std::get_if<bool>(&v)) return *b ? "true" : "false";
+  if (const std::string* t = std::get_if<std::string>(&v)) return *t;
+  return std::to_string(std::get<std::uint64_t>(v));
+}
+
 std::string DefaultCell(const Setting& s) {
   if (s.required) return s.default_note;
-  std::string value;
-  if (const double* d = std::get_if<double>(&s.default_value)) value = FormatNumber(*d);
-  if (const bool* b = std::get_if<bool>(&s.default_value)) value = *b ? "true" : "false";
-  if (const std::string* t = std::get_if<std::string>(&s.default_value)) value = *t;
-  if (const std::uint64_t* u = std::get_if<std::uint64_t>(&s.default_value)) {
-    value = std::to_string(*u);
-  }
+  const std::string value = ValueText(s.default_value);
   return s.default_note.empty() ? value : value + " " + s.default_note;
 }
 
@@ -430,6 +432,22 @@ std::string NearestSettingKey(const std::string& key) {
   std::set<std::string> keys;
   for (const Setting& s : AgentSettings()) keys.insert(s.key);
   return NearestWord(key, keys);
+}
+
+SettingPairs SettingValues(const AgentConfig& c, const std::vector<std::string>& keys) {
+  SettingPairs out;
+  for (const std::string& key : keys) {
+    const Setting* s = FindSetting(key);
+    if (!s) throw std::invalid_argument("no such agent setting: " + key);
+    out.emplace_back(key, ValueText(s->get(c)));
+  }
+  return out;
+}
+
+std::string SettingValuesLine(const SettingPairs& pairs) {
+  std::string out;
+  for (const auto& [key, value] : pairs) out += (out.empty() ? "" : " ") + key + "=" + value;
+  return out;
 }
 
 std::string AgentSettingsTable() {

@@ -10,6 +10,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <variant>
 #include <vector>
 
@@ -64,6 +65,19 @@ std::span<const Setting> AgentSettings();
 const Setting* FindSetting(const std::string& key);
 // The known key nearest to `key` (for "did you mean").
 std::string NearestSettingKey(const std::string& key);
+
+// What a benchmark prints that it ran with: the values of `keys` in `c` as the settings table
+// writes them. kBenchmarkKeys: the robot's size and the planner's population, cycles, budget and
+// margin, which every planning benchmark shares.
+using SettingPairs = std::vector<std::pair<std::string, std::string>>;
+inline const std::vector<std::string> kBenchmarkKeys = {
+    "robot.length_m",          "robot.base_m",   "planner.population",
+    "planner.cycles_per_tick", "planner.budget", "planner.clearance_margin_m"};
+// Throws std::invalid_argument for a key the schema does not know.
+SettingPairs SettingValues(const AgentConfig& c,
+                           const std::vector<std::string>& keys = kBenchmarkKeys);
+// "key=value key=value ...".
+std::string SettingValuesLine(const SettingPairs& pairs);
 
 // The Markdown tables of docs/DESIGN.md: section 13 (the agent's settings, the planner library's
 // in one row) and section 11.7 (the planner library's).

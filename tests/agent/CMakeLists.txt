@@ -20,6 +20,7 @@ if(PE_BUILD_BENCHMARKS)
   find_package(benchmark QUIET)
   if(benchmark_FOUND)
     add_executable(bench_agent_step bench_agent_step.cpp)
-    target_link_libraries(bench_agent_step PRIVATE pe_agent_test_world benchmark::benchmark)
+    target_link_libraries(bench_agent_step PRIVATE pe_agent_test_world pe_agent_parts
+      benchmark::benchmark)
   endif()
 endif()

@@ -1,9 +1,13 @@
 // Cost of one Firmware::Step() on the default 600 x 600 world with 180 vision rays: a wall-lined
-// room with obstacles and the other robot in sight, the robot moving along a line.
+// room with obstacles and the other robot in sight, the robot moving along a line. The firmware is
+// pe_agent's (the role's behaviour layer and the planner, MakeFirmwareParts) with every setting
+// at the agent's default (AgentConfig{}), the planner's printed in the context.
 
 #include <benchmark/benchmark.h>
 
 #include "agent/firmware.hpp"
+#include "agent/parts.hpp"
+#include "agent/settings_schema.hpp"
 #include "agent/tasks/mapping_task.hpp"
 #include "test_world.hpp"
 
@@ -29,7 +33,7 @@ void BM_AgentStep(benchmark::State& st, Role role) {
   for (int i = 0; i < 200; ++i) {
     frames.push_back(fake::MakeFrame(c, w, {(40 + 2.5 * i) * kIn, (40 + 2.0 * i) * kIn, 0.6}, i));
   }
-  Firmware fw(c);
+  Firmware fw(c, std::nullopt, MakeFirmwareParts(c));
   std::int64_t tick = 0;
   for (auto _ : st) {
     SensorFrame f = frames[static_cast<std::size_t>(tick % 200)];
@@ -73,4 +77,16 @@ BENCHMARK(BM_IntegrateRays)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::vector<std::string> keys = pe::agent::kBenchmarkKeys;
+  keys.insert(keys.end(), {"sensors.vision_rays", "timing.tick_hz", "behaviour.explore_seeds"});
+  for (const auto& [key, value] : pe::agent::SettingValues(pe::agent::AgentConfig{}, keys)) {
+    benchmark::AddCustomContext(key, value);
+  }
+  benchmark::AddCustomContext("map", "600 x 600 cells of 1 in, 12 boxes");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -154,5 +154,15 @@ TEST(SettingsSchema, PrintedKeysAreTheSchemaKeys) {
   EXPECT_EQ(NearestSettingKey("planner.populaton"), "planner.population");
 }
 
+// What the benchmarks print they ran with: the configuration's own values, by schema key.
+TEST(SettingsSchema, BenchmarksPrintTheValuesTheyRunWith) {
+  AgentConfig c;
+  c.planner.settings.population = 24;
+  EXPECT_EQ(SettingValuesLine(SettingValues(c)),
+            "robot.length_m=0.4572 robot.base_m=0.3048 planner.population=24 "
+            "planner.cycles_per_tick=25 planner.budget=cycles planner.clearance_margin_m=0.05");
+  EXPECT_THROW(SettingValues(c, {"planner.populaton"}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace pe::agent

@@ -7,7 +7,7 @@ if(PE_BUILD_BENCHMARKS)
     # Google Benchmark of Algorithm 3 (issue 4): a command in bin/, not a test.
     add_executable(bench_visibility bench_visibility.cpp)
     set_target_properties(bench_visibility PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-    target_link_libraries(bench_visibility PRIVATE pe_behaviour pe_mapio benchmark::benchmark)
+    target_link_libraries(bench_visibility PRIVATE pe_agent_parts pe_mapio benchmark::benchmark)
     target_compile_definitions(bench_visibility PRIVATE PE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   endif()
 endif()

@@ -12,6 +12,9 @@
 // re-choose after a few new obstacle cells (incremental field update, what the pursuer does while
 // mapping), the incremental update alone, and the exact 4-connected CastRay doing the same
 // scoring, for comparison.
+//
+// Seeds, rays, range and clearances are the agent's own (AgentConfig{}'s, through the pursuer's
+// adapter), printed in the context.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -20,8 +23,10 @@
 #include <random>
 #include <string>
 
+#include "agent/adapters/behaviour_adapters.hpp"
 #include "agent/behaviour/modes.hpp"
 #include "agent/behaviour/visibility.hpp"
+#include "agent/settings_schema.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 
@@ -68,7 +73,11 @@ OccupancyGrid RandomArena(std::uint64_t seed) {
   return g;
 }
 
-SeedSettings Settings() { return SeedSettings{}; }  // 256 seeds, 180 rays, 240 in
+// What the agent's pursuer explores with.
+SeedSettings Settings() {
+  static const SeedSettings s = agent::PursuerSettingsFor(agent::AgentConfig{}).seeds;
+  return s;
+}
 
 Vec2 Start(const VisibilityField& field) {
   // The free cell nearest the lower-left corner with room for the robot.
@@ -283,15 +292,19 @@ int main(int argc, char** argv) {
   }
   std::size_t occupied = 0;
   for (const pe::Cell c : g_map.cells()) occupied += c == pe::Cell::kOccupied;
-  const pe::behaviour::SeedSettings s;
+  const pe::behaviour::SeedSettings s = Settings();
+  for (const auto& [key, value] : pe::agent::SettingValues(
+           pe::agent::AgentConfig{}, {"robot.length_m", "robot.base_m", "behaviour.explore_seeds",
+                                      "behaviour.seed_rays", "behaviour.seed_range_m"})) {
+    benchmark::AddCustomContext(key, value);
+  }
+  benchmark::AddCustomContext("seed_clearance_m", std::to_string(s.seed_clearance_m));
+  benchmark::AddCustomContext("passage_clearance_m", std::to_string(s.passage_clearance_m));
   benchmark::AddCustomContext("map", g_map_name);
   benchmark::AddCustomContext("map_cells",
                               std::to_string(g_map.width()) + "x" + std::to_string(g_map.height()));
   benchmark::AddCustomContext("obstacle_share",
                               std::to_string(static_cast<double>(occupied) / g_map.cells().size()));
-  benchmark::AddCustomContext("seeds", std::to_string(s.num_seeds));
-  benchmark::AddCustomContext("rays", std::to_string(s.rays));
-  benchmark::AddCustomContext("max_range_m", std::to_string(s.max_range_m));
   int rest_argc = static_cast<int>(rest.size());
   benchmark::Initialize(&rest_argc, rest.data());
   benchmark::RunSpecifiedBenchmarks();

@@ -1,11 +1,16 @@
-// Planning cycles per second for a population of 16 on the 600x600 arena (maps/arena.yaml, 1 inch
-// cells) with a belief map that holds all of the arena's obstacles, from the evader's start to
-// its goal; and, for comparison, on a seeded random rectangle field of similar size.
+// Planning cycles per second on the 600x600 arena (maps/arena.yaml, 1 inch cells) with a belief
+// map that holds all of the arena's obstacles, from the evader's start to its goal; and, for
+// comparison, on a seeded random rectangle field of similar size. The planner, robot and cycles
+// per tick are the agent's own (AgentConfig{}, as PlannerTask builds them), printed in the
+// context.
 //   bench_planner [--benchmark_...]   counter: cycles_per_second
 #include <benchmark/benchmark.h>
 
+#include "agent/config.hpp"
 #include "agent/planner/obstacle_field.hpp"
 #include "agent/planner/planner.hpp"
+#include "agent/settings_schema.hpp"
+#include "agent/tasks/planner_task.hpp"
 #include "common/map_io.hpp"
 
 namespace {
@@ -15,6 +20,11 @@ using pe::planner::Planner;
 using pe::planner::PlannerSettings;
 
 constexpr double kIn = pe::kMetresPerInch;
+
+// What the agent runs with.
+const pe::agent::AgentConfig kAgent;
+const PlannerSettings kSettings = pe::agent::PlannerSettingsFor(kAgent);
+const int kCycles = kAgent.planner.cycles_per_tick;  // one lockstep tick's budget
 
 pe::OccupancyGrid ArenaMap() { return pe::LoadMap(PE_SOURCE_DIR "/maps/arena.yaml").grid; }
 
@@ -35,40 +45,32 @@ double OccupiedFraction(const pe::OccupancyGrid& g) {
 template <pe::OccupancyGrid (*MakeMap)()>
 void BM_PlanningCycles(benchmark::State& state) {
   const pe::OccupancyGrid belief = MakeMap();
-  PlannerSettings settings;
-  settings.population = static_cast<int>(state.range(0));
-  Planner planner(settings, pe::TriangleShape{}, 1);
+  Planner planner(kSettings, kAgent.footprint, 1);
   planner.SetStart({14.24, 1.0, pe::kPi / 2});  // the arena's evader start and goal
   planner.SetGoal(Vec2(1.0, 14.24));
   planner.RunCycles(belief, 1000);  // past the random start
-  constexpr int kCycles = 25;       // one lockstep tick's budget
   for (auto _ : state) {
     planner.RunCycles(belief, kCycles);
     benchmark::DoNotOptimize(planner.BestCost());
   }
   state.counters["cycles_per_second"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * kCycles, benchmark::Counter::kIsRate);
-  state.counters["population"] = settings.population;
-  state.counters["cycles_per_tick"] = kCycles;
   state.counters["occupied_fraction"] = OccupiedFraction(belief);
   state.counters["best_feasible"] = planner.BestFeasible();
   state.counters["best_length_in"] = planner.Best().length_m / kIn;
 }
 BENCHMARK(BM_PlanningCycles<ArenaMap>)
     ->Name("BM_PlanningCycles/arena")
-    ->Arg(16)
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PlanningCycles<RandomMap>)
     ->Name("BM_PlanningCycles/random7")
-    ->Arg(16)
     ->Unit(benchmark::kMicrosecond);
 
 // One walk operator (a whole path built from scratch, arena, evader start to goal): what a walk
 // cycle costs, and how often a walk reaches the goal.
 void BM_Walk(benchmark::State& state) {
   const pe::OccupancyGrid belief = ArenaMap();
-  PlannerSettings settings;
-  Planner planner(settings, pe::TriangleShape{}, 1);
+  Planner planner(kSettings, kAgent.footprint, 1);
   planner.SetStart({14.24, 1.0, pe::kPi / 2});
   planner.SetGoal(Vec2(1.0, 14.24));
   planner.RunCycles(belief, 1);  // builds the clearance map
@@ -112,13 +114,11 @@ void BM_PlanningTicks(benchmark::State& state) {
   std::shuffle(occupied.begin(), occupied.end(), rng);
   std::size_t next = occupied.size() / 2;
   for (std::size_t i = 0; i < next; ++i) belief.Set(occupied[i], pe::Cell::kOccupied);
-  PlannerSettings settings;
-  Planner planner(settings, pe::TriangleShape{}, 1);
+  Planner planner(kSettings, kAgent.footprint, 1);
   pe::Pose2 pose{14.24, 1.0, pe::kPi / 2};
   planner.SetStart(pose);
   planner.SetGoal(Vec2(1.0, 14.24));
   planner.RunCycles(belief, 1000);
-  constexpr int kCycles = 25;
   constexpr int kCellsPerTick = 8;
   for (auto _ : state) {
     const std::size_t end = std::min(next + kCellsPerTick, occupied.size());
@@ -138,12 +138,20 @@ void BM_PlanningTicks(benchmark::State& state) {
   }
   state.counters["cycles_per_second"] = benchmark::Counter(
       static_cast<double>(state.iterations()) * kCycles, benchmark::Counter::kIsRate);
-  state.counters["population"] = settings.population;
-  state.counters["cycles_per_tick"] = kCycles;
   state.counters["cells_per_tick"] = kCellsPerTick;
 }
 BENCHMARK(BM_PlanningTicks)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  for (const auto& [key, value] : pe::agent::SettingValues(kAgent)) {
+    benchmark::AddCustomContext(key, value);
+  }
+  benchmark::AddCustomContext("maps", "arena (maps/arena.yaml), random7 (seeded obstacle field)");
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 2;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -34,6 +34,7 @@
 #include "agent/config.hpp"
 #include "agent/firmware.hpp"
 #include "agent/parts.hpp"
+#include "agent/settings_schema.hpp"
 #include "agent/tasks/planner_task.hpp"
 #include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
@@ -253,6 +254,15 @@ int Main(int argc, char** argv) {
   for (const Cell c : truth.cells()) free_cells += c != Cell::kOccupied;
   if (free_cells == 0) throw InputError(scenario.map_path + ": the map has no free cell");
 
+  // The pursuer's configuration as the launcher writes it (the agent's defaults, the scenario's
+  // body and sensors), printed before the runs.
+  const agent::AgentConfig pursuer_config = launch::AgentConfigFor(
+      scenario, scenario.robots[static_cast<std::size_t>(scenario.pursuer_index())], truth,
+      first_seed);
+  std::printf("# agent settings: %s; map %s\n",
+              agent::SettingValuesLine(agent::SettingValues(pursuer_config)).c_str(),
+              scenario.map_path.c_str());
+  std::fflush(stdout);
   const int ticks = static_cast<int>(std::llround(duration_s * scenario.tick_hz));
   const int every_ticks = std::max(1, static_cast<int>(std::llround(every_s * scenario.tick_hz)));
   const int samples = ticks / every_ticks;
@@ -328,10 +338,11 @@ int Main(int argc, char** argv) {
       {"physics_substeps", scenario.physics_substeps},
       {"vision_rays", scenario.sensors.vision_rays},
       {"vision_range_m", scenario.sensors.vision_range_m},
-      {"planner_population", agent::AgentConfig{}.planner.settings.population},
-      {"planner_cycles_per_tick", agent::AgentConfig{}.planner.cycles_per_tick},
-      {"explore_seeds", agent::AgentConfig{}.behaviour.explore_seeds},
-      {"seed_rays", agent::AgentConfig{}.behaviour.seed_rays},
+      {"planner_population", pursuer_config.planner.settings.population},
+      {"planner_cycles_per_tick", pursuer_config.planner.cycles_per_tick},
+      {"planner_clearance_margin_m", pursuer_config.planner.settings.clearance_margin_m},
+      {"explore_seeds", pursuer_config.behaviour.explore_seeds},
+      {"seed_rays", pursuer_config.behaviour.seed_rays},
       {"wall_s", wall_s}};
   std::printf("%s\n", j.dump().c_str());
   return 0;

@@ -25,8 +25,12 @@
 #include <stdexcept>
 #include <vector>
 
+#include "agent/settings_schema.hpp"
 #include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
+#include "common/map_io.hpp"
+#include "common/scenario.hpp"
+#include "tools/launch/agent_configs.hpp"
 #include "tools/launch/child_process.hpp"
 #include "tools/launch/episode.hpp"
 
@@ -192,6 +196,21 @@ int main(int argc, char** argv) {
     return pe::kExitBadInput;
   }
 
+  // The agents run the configurations the launcher writes (the agent's defaults, the scenario's
+  // bodies and sensors): the pursuer's, printed before the episodes.
+  std::string agent_settings;
+  try {
+    const pe::Scenario s = pe::LoadScenario(scenario);
+    const pe::MapData map = pe::LoadMap(s.map_path);
+    const pe::agent::AgentConfig pursuer = pe::launch::AgentConfigFor(
+        s, s.robots[static_cast<std::size_t>(s.pursuer_index())], map.grid, first_seed);
+    agent_settings = pe::agent::SettingValuesLine(pe::agent::SettingValues(pursuer));
+    std::cout << "# agent settings: " << agent_settings << "; map " << s.map_path << std::endl;
+  } catch (const pe::InputError& e) {
+    std::cerr << "pe_bench_lockstep: " << e.what() << "\n";
+    return pe::kExitBadInput;
+  }
+
   const double load_before = LoadAverage();
   Series ours, base;
   const std::string tmp =
@@ -251,6 +270,7 @@ int main(int argc, char** argv) {
   out["pursuer_policy"] = pursuer_policy.empty() ? "intelligent" : pursuer_policy;
   out["evader_policy"] = evader_policy.empty() ? "intelligent" : evader_policy;
   out["load_average"] = {load_before, LoadAverage()};
+  out["agent_settings"] = agent_settings;
   if (!baseline_bin.empty()) {
     out["baseline"] = base.Medians();
     out["baseline"]["bin"] = baseline_bin;

@@ -3,7 +3,8 @@
 // planning cycles the evolutionary planner's best path length with 8-connected A* and with the
 // visibility-graph optimum, all on the same grid inflated by half the robot's base (plus the
 // planner's margin). The planner's population starts random: it is never seeded from A* or the
-// optimum. Prints a table and, as the last line, a JSON summary.
+// optimum. The planner and the robot are the agent's own (AgentConfig{}'s settings, as
+// PlannerTask builds them), printed first. Prints a table and, as the last line, a JSON summary.
 //
 //   pe_bench_paths [--cycles N] [--population N] [--seed N] [--arena maps/arena.yaml]
 //                  [--random-maps N] [--dump-dir DIR]
@@ -16,8 +17,11 @@
 #include <string>
 #include <vector>
 
+#include "agent/config.hpp"
 #include "agent/planner/obstacle_field.hpp"
 #include "agent/planner/planner.hpp"
+#include "agent/settings_schema.hpp"
+#include "agent/tasks/planner_task.hpp"
 #include "common/cli_checks.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
@@ -102,8 +106,10 @@ double BandInches(const pe::TriangleShape& robot, const PlannerSettings& s) {
 
 int main(int argc, char** argv) {
   CLI::App app{"pe_bench_paths: planner path length vs 8-connected A* and the optimum"};
+  // The agent's own settings; --population changes only the population.
+  pe::agent::AgentConfig agent;
   int cycles = 20000;
-  int population = 16;
+  int population = agent.planner.settings.population;
   std::uint64_t seed = 1;
   int random_maps = 6;
   std::string arena = std::string(PE_SOURCE_DIR) + "/maps/arena.yaml";
@@ -145,9 +151,14 @@ int main(int argc, char** argv) {
       }
       maps.push_back({"random" + std::to_string(s), MakeObstacleField(spec, s)});
     }
-    PlannerSettings settings;
-    settings.population = population;
-    const pe::TriangleShape robot;
+    agent.planner.settings.population = population;
+    const PlannerSettings settings = pe::agent::PlannerSettingsFor(agent);
+    const pe::TriangleShape robot = agent.footprint;
+    std::string map_names;
+    for (const NamedMap& m : maps) map_names += (map_names.empty() ? "" : ",") + m.name;
+    std::printf("# agent settings: %s; budget %d cycles per run; maps %s\n",
+                pe::agent::SettingValuesLine(pe::agent::SettingValues(agent)).c_str(), cycles,
+                map_names.c_str());
     std::vector<Row> rows;
     int unreachable = 0;
     std::printf("%-9s %-9s %10s %10s %10s %8s %8s %6s %9s\n", "map", "pair", "A*[in]", "optimal",
