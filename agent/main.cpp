@@ -104,7 +104,11 @@ int main(int argc, char** argv) {
     }
     InstallSignalHandlers();
     Firmware firmware(config, policy, policy ? FirmwareParts{} : MakeFirmwareParts(config));
-    LcmDriver driver(firmware, {lcm_url, quiet, test_delay_ms});
+    // A scripted policy draws no random numbers: its episode does not depend on the seed, so it
+    // reports none and pe_sim does not check it.
+    const std::optional<std::uint64_t> reported_seed =
+        policy ? std::nullopt : std::optional<std::uint64_t>(config.seed);
+    LcmDriver driver(firmware, {lcm_url, quiet, test_delay_ms, reported_seed});
     const int code = driver.Run([] { return g_stop != 0; });
     if (!summary_out.empty()) WriteSummary(firmware, summary_out);
     return code;

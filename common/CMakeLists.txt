@@ -1,7 +1,7 @@
 # pe_common: geometry, grids, ray casting, settings helpers. No LCM, no OpenCV: both the simulator
 # and the agent link it.
 add_library(pe_common STATIC geometry.cpp grid.cpp yaml_fields.cpp distance_transform.cpp
-  ray_caster.cpp stall_meter.cpp)
+  ray_caster.cpp stall_meter.cpp agent_seed.cpp)
 target_include_directories(pe_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(pe_common PUBLIC Eigen3::Eigen yaml-cpp)
 

@@ -5,6 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
+
+#include "common/agent_seed.hpp"
 
 namespace pe::sim {
 
@@ -40,6 +43,32 @@ std::optional<WheelCommand> Link::Accept(const pe::motor_command_t* msg) {
     cmd.right = std::clamp(cmd.right, -1.0, 1.0);
   }
   return cmd;
+}
+
+void Link::ExpectAgentSeeds(std::vector<std::string> robot_ids, std::uint64_t episode_seed) {
+  robot_ids_ = std::move(robot_ids);
+  episode_seed_ = episode_seed;
+}
+
+std::optional<std::string> Link::WrongSeed(int robot, const pe::motor_command_t& msg) const {
+  const auto r = static_cast<std::size_t>(robot);
+  if (!msg.has_seed || r >= robot_ids_.size()) return std::nullopt;
+  const std::string& id = robot_ids_[r];
+  const std::uint64_t expected = AgentSeed(episode_seed_, id);
+  const auto got = static_cast<std::uint64_t>(msg.seed);
+  if (got == expected) return std::nullopt;
+  std::ostringstream why;
+  why << "seed mismatch: the agent of robot " << id << " runs with seed " << got;
+  // Seeds pe_run derives name their episode seed; a hand-written seed does not have a small one.
+  const std::uint64_t written_for = EpisodeSeedOf(got, id);
+  if (written_for < (std::uint64_t{1} << 32)) {
+    why << " (its configuration was written for episode seed " << written_for << ")";
+  }
+  why << ", but this episode's seed " << episode_seed_ << " gives robot " << id << " the seed "
+      << expected << "; write the agents' configurations for this seed (pe_run SCENARIO --seed "
+      << episode_seed_ << " --write-configs DIR) or start pe_sim with the seed they were written "
+      << "for";
+  return why.str();
 }
 
 }  // namespace pe::sim

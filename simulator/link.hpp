@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "simulator/bus.hpp"
 #include "simulator/kinematics.hpp"
@@ -35,6 +36,13 @@ class Link {
   // counted); a command dropped by --test-drop-commands → nullopt, not counted as rejected;
   // finite out-of-range speeds are clamped to [-1, 1] and counted.
   std::optional<WheelCommand> Accept(const pe::motor_command_t* msg);
+  // The seed handshake (lcmtypes/README.md): from now on, a command that reports a seed other
+  // than AgentSeed(episode_seed, its robot's id) is refused by WrongSeed. Without this call (the
+  // clocks' own tests, pe_log check's replay) no seed is checked.
+  void ExpectAgentSeeds(std::vector<std::string> robot_ids, std::uint64_t episode_seed);
+  // Why an accepted command of `robot` must end the episode: its agent runs with another seed
+  // than this episode's (configurations written for another --seed); nullopt when it is fine.
+  std::optional<std::string> WrongSeed(int robot, const pe::motor_command_t& msg) const;
   // A command that was valid but for the wrong tick.
   void Reject() { ++counters_.commands_rejected; }
   void CountAccepted() { ++counters_.commands_received; }
@@ -50,6 +58,8 @@ class Link {
   const FaultOptions faults_;
   std::mt19937_64 rng_;
   LinkCounters counters_;
+  std::vector<std::string> robot_ids_;  // empty: seeds are not checked
+  std::uint64_t episode_seed_ = 0;
 };
 
 }  // namespace pe::sim

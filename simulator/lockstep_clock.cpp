@@ -24,7 +24,11 @@ LockstepTiming RunLockstep(Simulation& sim, Link& link, const LockstepSettings& 
 
   link.bus().SetCommandHandler([&](int robot, const pe::motor_command_t* msg) {
     const std::optional<WheelCommand> cmd = link.Accept(msg);
-    if (!cmd) return;
+    if (!cmd || sim.state().over()) return;
+    if (const std::optional<std::string> why = link.WrongSeed(robot, *msg)) {
+      sim.Abort(*why);
+      return;
+    }
     const auto r = static_cast<std::size_t>(robot);
     if (msg->tick != tick) {
       // A late answer to an earlier tick (after a resend) is expected; anything else is wrong.
@@ -74,6 +78,7 @@ LockstepTiming RunLockstep(Simulation& sim, Link& link, const LockstepSettings& 
         stop = true;
         break;
       }
+      if (sim.state().over()) break;  // a command ended it (the seed handshake)
       // Resend what is still unanswered once its wait is over (after polling, so that answers
       // already queued are seen first).
       now = Clock::now();

@@ -101,6 +101,7 @@ int Run(const Options& opt, int stop_fd) {
   pe::sim::Bus& bus = csv ? static_cast<pe::sim::Bus&>(*csv) : bridge;
   pe::sim::Simulation sim(scenario, map.grid, nonce);
   pe::sim::Link link(bus, nonce, opt.faults, scenario.seed);
+  link.ExpectAgentSeeds(ids, scenario.seed);
 
   pe::provenance_t prov;
   prov.nonce = nonce;
@@ -142,6 +143,11 @@ int Run(const Options& opt, int stop_fd) {
   prov.utime = sim.utime();
   bridge.PublishProvenance(prov);
 
+  // An aborted episode says why on stderr too (also under --quiet: it is an error), for whoever
+  // started pe_sim by hand; the reason is in the result line as well.
+  if (sim.state().outcome == pe::sim::Outcome::kAborted && status.reason != "interrupted") {
+    std::cerr << "pe_sim: episode aborted: " << status.reason << "\n";
+  }
   const pe::sim::LinkCounters& c = link.counters();
   std::ostringstream j;
   j.precision(10);

@@ -35,7 +35,11 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
 
   link.bus().SetCommandHandler([&](int robot, const pe::motor_command_t* msg) {
     const std::optional<WheelCommand> cmd = link.Accept(msg);
-    if (!cmd) return;
+    if (!cmd || sim.state().over()) return;
+    if (const std::optional<std::string> why = link.WrongSeed(robot, *msg)) {
+      sim.Abort(*why);
+      return;
+    }
     const auto r = static_cast<std::size_t>(robot);
     if (msg->tick > sim.tick() || msg->tick < latest_tick[r]) {
       link.Reject();  // from the future, or older than one already applied
@@ -58,13 +62,14 @@ void RunRealtime(Simulation& sim, Link& link, const RealtimeSettings& settings) 
       link.SendFrame(static_cast<int>(r), frames[r], false);
     }
     next += period;
-    for (Clock::time_point now = Clock::now(); now < next; now = Clock::now()) {
+    for (Clock::time_point now = Clock::now(); now < next && !sim.state().over();
+         now = Clock::now()) {
       if (!link.bus().Poll(std::chrono::duration_cast<std::chrono::microseconds>(next - now))) {
         stop = true;
         break;
       }
     }
-    if (stop) break;
+    if (stop || sim.state().over()) break;  // a command may have ended it (the seed handshake)
     for (std::size_t r = 0; r < nu; ++r) {
       // The age of what the command answers, not of its arrival: an agent that answers old frames
       // steers from where the robot was, and a robot driven so must stop as a silent one does.

@@ -174,6 +174,8 @@ void LcmDriver::Publish(const MotorCommand& cmd) {
   m.robot_id = cmd.robot_id;
   m.left = cmd.wheels.left;
   m.right = cmd.wheels.right;
+  m.has_seed = options_.reported_seed.has_value();
+  m.seed = static_cast<std::int64_t>(options_.reported_seed.value_or(0));
   lcm_->publish(motor_channel_, &m);
 }
 

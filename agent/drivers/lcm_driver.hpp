@@ -4,6 +4,7 @@
 // MOTOR_<id>, TELEMETRY_<id> (agent_telemetry_t) and BELIEF_<id> (belief_map_t, deflated:
 // common/belief_code.hpp). Holds the watchdog (monotonic clock: the hardware boundary).
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -24,6 +25,9 @@ struct DriverOptions {
   bool quiet = false;   // no informational lines on stderr (errors still show)
   // Test hook: each deliberation takes at least this long (an agent slower than a tick).
   int test_deliberate_delay_ms = 0;
+  // The seed every command reports (the seed handshake, lcmtypes/README.md): the configuration's,
+  // or none for an agent that draws no random numbers (a scripted policy).
+  std::optional<std::uint64_t> reported_seed;
 };
 
 class LcmDriver {

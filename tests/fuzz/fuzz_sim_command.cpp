@@ -1,10 +1,12 @@
 // The simulator's command path on fuzzed MOTOR payloads: decoded as pe_sim's LCM bridge does
 // (DecodeUntrusted: an undecodable payload becomes null), then checked by simulator/link. Whatever
-// comes in, an accepted command is finite and within [-1, 1], and every rejection is counted.
+// comes in, an accepted command is finite and within [-1, 1], every rejection is counted, and
+// only a command reporting another seed than its robot's fails the seed handshake.
 
 #include <cmath>
 #include <pe/motor_command_t.hpp>
 
+#include "common/agent_seed.hpp"
 #include "common/lcm_decode.hpp"
 #include "simulator/link.hpp"
 #include "tests/fuzz/fuzz_entry.hpp"
@@ -28,6 +30,7 @@ PE_FUZZ_TARGET(FuzzSimCommand) {
   constexpr std::int64_t kNonce = 4242;
   NullBus bus;
   sim::Link link(bus, kNonce, sim::FaultOptions{}, 1);
+  link.ExpectAgentSeeds({"E1"}, 1);
   pe::motor_command_t msg;
   const bool decoded = DecodeUntrusted(msg, data, static_cast<int>(size)) >= 0;
   const auto before = link.counters().commands_rejected;
@@ -36,6 +39,10 @@ PE_FUZZ_TARGET(FuzzSimCommand) {
     PE_FUZZ_CHECK(decoded && msg.nonce == kNonce);
     PE_FUZZ_CHECK(std::isfinite(cmd->left) && std::abs(cmd->left) <= 1.0);
     PE_FUZZ_CHECK(std::isfinite(cmd->right) && std::abs(cmd->right) <= 1.0);
+    // The seed handshake: only a reported seed other than robot E1's of episode seed 1 ends it.
+    const bool wrong = link.WrongSeed(0, msg).has_value();
+    PE_FUZZ_CHECK(wrong ==
+                  (msg.has_seed && static_cast<std::uint64_t>(msg.seed) != AgentSeed(1, "E1")));
   } else {
     PE_FUZZ_CHECK(link.counters().commands_rejected == before + 1);
   }

@@ -30,6 +30,8 @@ inline std::map<std::string, std::string> MessageSeeds() {
   c.robot_id = "E1";
   c.left = 0.5;
   c.right = -0.25;
+  c.has_seed = true;
+  c.seed = static_cast<std::int64_t>(0x8d3f0a2b9c6e4f17ULL);
   seeds["sim_command/good"] = EncodeSeed(c);
   c.left = 1e300;
   seeds["sim_command/huge"] = EncodeSeed(c);

@@ -66,6 +66,8 @@ class Sprayer {
     c.tick = f.tick;
     c.robot_id = id_;
     c.left = c.right = 0.5;
+    c.has_seed = false;  // forged: no seed to check
+    c.seed = 0;
     switch (f.tick % 10) {
       case 0: {  // a truncated command
         const std::string b = Encode(c);

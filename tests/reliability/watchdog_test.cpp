@@ -60,6 +60,8 @@ class ShortLivedAgent {
     m.tick = f.tick;
     m.robot_id = "P1";
     m.left = m.right = 0.8;
+    m.has_seed = false;  // scripted: no seed to check
+    m.seed = 0;
     lcm_.publish("MOTOR_P1", &m);
     last_utime_ = std::max<std::int64_t>(last_utime_, f.utime);
   }

@@ -55,6 +55,8 @@ pe::motor_command_t Answer(const pe::sensor_frame_t& f, double left, double righ
   m.robot_id = f.robot_id;
   m.left = left;
   m.right = right;
+  m.has_seed = false;
+  m.seed = 0;
   return m;
 }
 

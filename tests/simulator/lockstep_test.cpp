@@ -83,6 +83,8 @@ class FakeAgent : public LcmThread {
     m.utime = f->utime;
     m.tick = f->tick;
     m.robot_id = id_;
+    m.has_seed = false;  // scripted: no seed to check
+    m.seed = 0;
     const bool near = f->range_distance[0] < f->range_max[0] ||
                       f->range_distance[1] < f->range_max[1] ||
                       f->range_distance[2] < f->range_max[2];

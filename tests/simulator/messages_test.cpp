@@ -35,7 +35,11 @@ TEST(Messages, MotorCommand) {
   m.robot_id = "E1";
   m.left = -0.25;
   m.right = 1.0;
+  m.has_seed = true;
+  m.seed = static_cast<std::int64_t>(0xfedcba9876543210ULL);  // an unsigned seed, bit for bit
   const auto r = RoundTrip(m);
+  EXPECT_TRUE(r.has_seed);
+  EXPECT_EQ(static_cast<std::uint64_t>(r.seed), 0xfedcba9876543210ULL);
   EXPECT_EQ(r.nonce, 42);
   EXPECT_EQ(r.tick, 1);
   EXPECT_EQ(r.robot_id, "E1");

@@ -7,21 +7,12 @@
 
 #include "agent/config.hpp"
 #include "agent/settings_schema.hpp"
+#include "common/agent_seed.hpp"
 #include "common/input_error.hpp"
 #include "common/map_io.hpp"
 #include "common/scenario.hpp"
 
 namespace pe::launch {
-namespace {
-
-std::uint64_t SplitMix64(std::uint64_t x) {
-  x += 0x9e3779b97f4a7c15ULL;
-  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
-  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
-  return x ^ (x >> 31);
-}
-
-}  // namespace
 
 agent::AgentConfig AgentConfigFor(const Scenario& s, const RobotSpec& robot,
                                   const OccupancyGrid& grid, std::int64_t episode_seed) {
@@ -44,7 +35,7 @@ agent::AgentConfig AgentConfigFor(const Scenario& s, const RobotSpec& robot,
     }
   }
   c.timing.tick_hz = s.tick_hz;
-  c.seed = AgentSeed(episode_seed, robot.id);
+  c.seed = AgentSeed(static_cast<std::uint64_t>(episode_seed), robot.id);
   return c;
 }
 
@@ -90,12 +81,6 @@ std::string ApplyOverrides(const std::string& yaml_text,
 }
 
 }  // namespace
-
-std::uint64_t AgentSeed(std::int64_t episode_seed, const std::string& robot_id) {
-  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a of the id
-  for (const char ch : robot_id) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
-  return SplitMix64(static_cast<std::uint64_t>(episode_seed) ^ SplitMix64(h));
-}
 
 WrittenConfigs WriteAgentConfigs(const std::string& scenario_path, std::optional<std::int64_t> seed,
                                  const std::map<std::string, std::string>& overrides,

@@ -27,12 +27,9 @@ struct WrittenConfigs {
   std::vector<AgentConfigFile> agents;
 };
 
-// Each agent's seed is derived from the episode seed and its id, so that agents never share a
-// random stream and an episode is reproducible from its seed alone.
-std::uint64_t AgentSeed(std::int64_t episode_seed, const std::string& robot_id);
-
 // What `robot` of the scenario knows before it starts: its body, sensors, the world's bounds and
-// resolution (not its content), the evader's goal, its seed. In-process tools use it directly.
+// resolution (not its content), the evader's goal, its seed (pe::AgentSeed, common/agent_seed.hpp).
+// In-process tools use it directly.
 agent::AgentConfig AgentConfigFor(const Scenario& scenario, const RobotSpec& robot,
                                   const OccupancyGrid& grid, std::int64_t episode_seed);
 
