@@ -191,5 +191,22 @@ TEST(ExperimentInput, BadFilesAndFlagsExitTwoNamingThem) {
   EXPECT_EQ(flag.exit_code, 2);
 }
 
+// A pe_experiment with no pe_sim beside it (nor on PATH) stops before any episode, naming the
+// command: it used to throw "cannot start pe_sim" in a worker thread (std::terminate, exit 134).
+TEST(ExperimentInput, AMissingSimulatorExitsTwoNamingItBeforeAnyEpisode) {
+  const std::string dir = TempDir();
+  const std::string copy = dir + "/pe_experiment";
+  fs::copy_file(BinPath("pe_experiment"), copy);
+  fs::permissions(copy, fs::perms::owner_all);
+  fs::create_symlink(BinPath("pe_agent"), dir + "/pe_agent");
+  const std::string out = dir + "/out";
+  const RunResult r = pe::test::Run(
+      {"/usr/bin/env", "PATH=/usr/bin:/bin", copy, kExperiment, "--episodes", "1", "--out", out},
+      30s);
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_NE(r.err.find("pe_sim: no such command beside " + dir), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(out + "/journal.jsonl")) << "an episode was started";
+}
+
 }  // namespace
 }  // namespace pe::test

@@ -8,6 +8,8 @@
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <lcm/lcm-cpp.hpp>
 #include <nlohmann/json.hpp>
 #include <pe/episode_status_t.hpp>
@@ -121,6 +123,41 @@ TEST(ProcessDeath, KilledSimulatorLeavesAgentsCommandingZeroAndExitingOnTheirOwn
     EXPECT_EQ(cmds.back().right, 0.0) << id;
   }
   EXPECT_TRUE(LeftBehind(url, 2s).empty()) << Describe(EpisodeProcesses(url));
+}
+
+// An agent that exits at start-up (here robot E1's pe_agent refusing its configuration: a
+// pe_agent beside a copy of pe_run breaks that configuration's seed, then runs the real one) ends
+// pe_run at once, with the agent's exit code and its message; pe_run used to wait for pe_sim's
+// 30 s start-up timeout and report the robot as silent.
+TEST(ProcessDeath, AnAgentExitingAtStartUpEndsPeRunAtOnceWithItsCodeAndMessage) {
+  namespace fs = std::filesystem;
+  const std::string dir = TempDir();
+  fs::copy_file(BinPath("pe_run"), dir + "/pe_run");
+  fs::permissions(dir + "/pe_run", fs::perms::owner_all);
+  fs::create_symlink(BinPath("pe_sim"), dir + "/pe_sim");
+  {
+    std::ofstream agent(dir + "/pe_agent");
+    agent << "#!/bin/sh\n"
+          << "for a in \"$@\"; do [ \"$prev\" = --config ] && cfg=$a; prev=$a; done\n"
+          << "case \"$cfg\" in *agent_E1.yaml) sed -i 's/^seed: .*/seed: -1/' \"$cfg\";; esac\n"
+          << "exec " << BinPath("pe_agent") << " \"$@\"\n";
+  }
+  fs::permissions(dir + "/pe_agent", fs::perms::owner_all);
+  const std::string url = UniqueLcmUrl();
+  Process run({dir + "/pe_run", ArenaScenario(), "--lcm-url", url, "--work-dir", dir + "/work"});
+  const auto started = std::chrono::steady_clock::now();
+  const auto code = run.Wait(15s);
+  ASSERT_TRUE(code.has_value()) << "pe_run waited on after the agent exited";
+  EXPECT_LT(std::chrono::steady_clock::now() - started, 10s);
+  EXPECT_EQ(*code, 1) << run.Stderr();
+  const nlohmann::json summary = nlohmann::json::parse(run.LastStdoutLine());
+  EXPECT_EQ(summary["outcome"], "failed");
+  const std::string failure = summary.value("failure", "");
+  EXPECT_NE(failure.find("robot E1 (pe_agent) exited with code 2"), std::string::npos) << failure;
+  EXPECT_NE(failure.find("seed: expected an unsigned 64-bit integer"), std::string::npos)
+      << failure;
+  EXPECT_NE(run.Stderr().find(failure), std::string::npos) << run.Stderr();
+  EXPECT_TRUE(LeftBehind(url, 3s).empty()) << Describe(EpisodeProcesses(url));
 }
 
 // Ctrl-C reaches pe_run as SIGINT: the episode ends, and the simulator, the agents and the

@@ -58,6 +58,16 @@ struct EpisodeResult {
 std::map<std::string, std::string> OverridesForMode(std::map<std::string, std::string> overrides,
                                                     const std::string& mode);
 
+// The command `name` (pe_sim, pe_agent, pe_log) as the launcher starts it: the executable file
+// beside the running program, else the first on PATH. Throws InputError naming the command and
+// where it was looked for when there is none, so that a runner stops before any episode.
+std::string RequireCommand(const std::string& name);
+
+// An agent that exits on its own with an error (exit code 1-127, or a crash: SIGSEGV, SIGABRT,
+// SIGBUS, SIGFPE, SIGILL) before pe_sim has ended the episode ends it at once: pe_sim is stopped
+// and the episode is not finished, its failure naming the robot, the exit code and the last line
+// of the agent's stderr. An agent killed from outside (SIGKILL, SIGTERM) or one that exits 0 (its
+// watchdog) is left to pe_sim, whose silence timeout ends the episode `aborted`, naming the robot.
 EpisodeResult RunEpisode(const EpisodeRequest& request);
 
 }  // namespace pe::launch

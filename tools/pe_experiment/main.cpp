@@ -71,7 +71,14 @@ std::optional<EpisodeRecord> PlayEpisode(const pe::experiment::ExperimentConfig&
   request.sim_args = setup.sim_args;
   request.record = true;
   request.stop = &g_stop;
-  const pe::launch::EpisodeResult r = pe::launch::RunEpisode(request);
+  pe::launch::EpisodeResult r;
+  try {
+    r = pe::launch::RunEpisode(request);
+  } catch (const std::exception& e) {
+    // Inside a worker thread an exception would end the whole run (std::terminate): it costs
+    // this episode only, recorded as failed with the reason.
+    r.failure = e.what();
+  }
   if (g_stop) {
     std::error_code ec;
     fs::remove_all(request.work_dir, ec);
@@ -518,6 +525,9 @@ int main(int argc, char** argv) {
                   jobs_option->count() > 0 ? jobs : 0, experiment_path, out_dir, config.name,
                   run_args);
     }
+    // The commands every episode starts, before any episode: a missing one is bad input (exit 2,
+    // naming it), not one failed episode after another.
+    for (const char* command : {"pe_sim", "pe_agent"}) pe::launch::RequireCommand(command);
     const nlohmann::json header = MakeHeader(config, flags, shard_index, shard_count, queue.size());
     const auto in_this_shard = [si = shard_index, sc = shard_count](std::size_t k) {
       return static_cast<int>(k % sc) == si - 1;
