@@ -1,5 +1,6 @@
 #include "agent/scheduler.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
 #include <cmath>
@@ -40,14 +41,23 @@ void Scheduler::Tick(std::int64_t utime_us, AgentState& state, Phase phase) {
     std::int64_t tolerance_us = e.period_us / 4;
     if (frame_interval_us_ > 0) tolerance_us = std::min(tolerance_us, (frame_interval_us_ - 1) / 2);
     if (utime_us < e.next_due_us - tolerance_us) continue;
+    TaskStatus& s = status_[i];
     e.next_due_us += e.period_us;
-    // After a gap longer than a period, keep the phase of this run rather than catching up.
-    if (e.next_due_us <= utime_us) e.next_due_us = utime_us + e.period_us;
+    // After a gap longer than a period, keep the phase of this run rather than catching up; the
+    // due times passed over are counted.
+    if (e.next_due_us <= utime_us) {
+      s.skipped += (utime_us - e.next_due_us) / e.period_us + 1;
+      e.next_due_us = utime_us + e.period_us;
+    }
+    if (s.runs > 0) {
+      s.max_gap_s =
+          std::max(s.max_gap_s, static_cast<double>(utime_us - e.last_run_utime_us) * 1e-6);
+    }
+    e.last_run_utime_us = utime_us;
 
     const std::int64_t t0 = clock_();
     e.task->Run(state);
     const double run_us = static_cast<double>(clock_() - t0);
-    TaskStatus& s = status_[i];
     ++s.runs;
     s.last_run_us = run_us;
     s.max_run_us = std::max(s.max_run_us, run_us);

@@ -32,6 +32,12 @@ struct TaskStatus {
   double max_run_us = 0.0;
   double total_run_us = 0.0;  // over all runs: mean = total / runs
   std::int64_t overruns = 0;  // runs that took longer than the period
+  // Due times passed over because the sensor clock jumped past them (frames the agent did not
+  // handle: a slow agent in real time answers the newest frame only). Of a deliberate task: its
+  // skipped deliberations.
+  std::int64_t skipped = 0;
+  // The longest sensor time between two runs [s] (0 before the second run).
+  double max_gap_s = 0.0;
 };
 
 class Scheduler {
@@ -63,6 +69,7 @@ class Scheduler {
     std::unique_ptr<Task> task;
     std::int64_t period_us = 0;
     std::int64_t next_due_us = 0;
+    std::int64_t last_run_utime_us = 0;
     bool started = false;
   };
   MonotonicClockUs clock_;

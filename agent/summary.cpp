@@ -69,7 +69,9 @@ std::string SummaryJson(const Firmware& fw) {
          {"runs", t.runs},
          {"mean_run_us", t.runs > 0 ? t.total_run_us / static_cast<double>(t.runs) : 0.0},
          {"max_run_us", t.max_run_us},
-         {"overruns", t.overruns}});
+         {"overruns", t.overruns},
+         {"skipped", t.skipped},
+         {"max_gap_s", t.max_gap_s}});
   }
   j["tasks"] = tasks;
   return j.dump() + "\n";

@@ -8,7 +8,10 @@
 //    "holds_s": [[from, to]] (declared holds, sensor time), "stuck_events": [{"t_s", "x_m", "y_m",
 //    "mode", "avoidance_share", "guard_share", "spin_share", "infeasible_share",
 //    "goal_distance_m"}] (the first 1000 firings, shares of the detector's window),
-//    "frames": {"accepted", "rejected", "foreign", "repeated", "stale"}}
+//    "frames": {"accepted", "rejected", "foreign", "repeated", "stale", "superseded"},
+//    "tasks": [{"name", "period_s", "runs", "mean_run_us", "max_run_us", "overruns", "skipped",
+//    "max_gap_s"}] (skipped: due runs passed over for frames not handled; max_gap_s: the longest
+//    sensor time between two runs)}
 
 #include <string>
 

@@ -231,6 +231,47 @@ TEST_F(AgentProcess, ASlowAgentAnswersTheNewestFrameAndCountsTheOthers) {
   EXPECT_NE(agent.Stderr().find("superseded"), std::string::npos) << agent.Stderr();
 }
 
+// Real time at 20 Hz (a frame every 50 ms of wall time), an agent whose every deliberation takes
+// 60 ms: it steers from frames no older than two ticks, its planner runs at least once every 5
+// ticks, and the planner runs it passed over are counted as skipped in its summary.
+TEST_F(AgentProcess, ASlowedAgentSteersFromFreshFramesAndPlansEveryFewTicksCountingTheSkipped) {
+  const std::string summary = test::TempDir() + "/summary.json";
+  test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
+                       config_file_, "--lcm-url", url_, "--summary-out", summary, "--quiet",
+                       "--test-deliberate-delay-ms", "60"});
+  ASSERT_TRUE(Handshake()) << agent.Stderr();
+  constexpr int kTicks = 40;
+  std::size_t seen = listener_.motors.size();
+  int max_age = 0, answers = 0;
+  auto next = Clock::now();
+  for (int tick = 1; tick <= kTicks; ++tick) {
+    Send(tick);
+    next += 50ms;
+    PumpUntil([&] { return Clock::now() >= next; }, 60ms);
+    // Each answer's age: the newest frame sent before it arrived, less the frame it answers.
+    for (; seen < listener_.motors.size(); ++seen, ++answers) {
+      max_age = std::max(max_age, tick - static_cast<int>(listener_.motors[seen].tick));
+    }
+  }
+  EXPECT_GE(answers, kTicks / 4) << agent.Stderr();
+  EXPECT_LE(max_age, 2) << "steered from a frame more than two ticks old";
+  EXPECT_EQ(agent.Stop(5000ms), 0) << agent.Stderr();
+  std::ifstream in(summary);
+  ASSERT_TRUE(in) << summary;
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json* planner = nullptr;
+  for (const nlohmann::json& t : j["tasks"]) {
+    if (t["name"] == "planner") planner = &t;
+  }
+  ASSERT_NE(planner, nullptr) << j["tasks"].dump();
+  EXPECT_LE((*planner)["max_gap_s"].get<double>(), 5 * 0.05 + 1e-9) << planner->dump();
+  // A run every 50 ms was due; at one frame per 60 ms about one in six was passed over, and
+  // every due run either ran or is counted as skipped.
+  EXPECT_GE((*planner)["skipped"].get<int>(), kTicks / 10) << planner->dump();
+  EXPECT_GE((*planner)["runs"].get<int>() + (*planner)["skipped"].get<int>(), kTicks - 2)
+      << planner->dump();
+}
+
 TEST(AgentCommandLine, BadInputExitsWithTwoAndNamesIt) {
   const std::string dir = test::TempDir();
   AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
