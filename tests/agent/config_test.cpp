@@ -7,19 +7,11 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "tests/agent/config_error.hpp"
 #include "tests/support/process.hpp"
 
 namespace pe::agent {
 namespace {
-
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    ParseAgentConfig(yaml, "a.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
-}
 
 TEST(AgentConfig, MinimalFileGetsTheDefaults) {
   const AgentConfig c = ParseAgentConfig("robot: {id: p1, role: pursuer}\n", "a.yaml");

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "common/input_error.hpp"
+#include "tests/agent/config_error.hpp"
 #include "tests/support/process.hpp"
 
 namespace pe::agent {
@@ -86,15 +87,6 @@ std::string WithSetting(const std::string& key, const std::string& value) {
   YAML::Emitter out;
   out << root;
   return out.c_str();
-}
-
-std::string ErrorOf(const std::string& yaml) {
-  try {
-    ParseAgentConfig(yaml, "a.yaml");
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // The loader refuses a value just outside each bound of the schema's range (an open bound's own

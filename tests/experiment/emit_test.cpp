@@ -23,14 +23,6 @@ namespace fs = std::filesystem;
 const std::string kExperiment = SourcePath("tests/experiment/data/small_experiment.yaml");
 const std::string kRouteFix = "ip link set lo multicast on; ip route add 224.0.0.0/4 dev lo";
 
-std::vector<std::string> Lines(const std::string& path) {
-  std::vector<std::string> lines;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
-
 void WriteExecutable(const std::string& path, const std::string& text) {
   fs::create_directories(fs::path(path).parent_path());
   fs::remove(path);
@@ -95,13 +87,13 @@ TEST(ExperimentEmit, SlurmRunsShardITaskIWithTheUsersFlagsThenTheMergeAfterAll) 
     std::vector<std::string> expected = user_flags;
     expected.push_back("--shard=" + std::to_string(i) + "/3");
     expected.push_back("--out=" + root + "/out/shard_" + std::to_string(i));
-    EXPECT_EQ(Lines(root + "/args"), expected) << "task " << i;
+    EXPECT_EQ(ReadLines(root + "/args"), expected) << "task " << i;
   }
   // A requeued task whose shard has a journal goes on from it.
   fs::create_directories(root + "/out/shard_2");
   std::ofstream(root + "/out/shard_2/journal.jsonl") << "{}\n";
   ASSERT_EQ(task("2").exit_code, 0);
-  EXPECT_EQ(Lines(root + "/args").back(), "--resume");
+  EXPECT_EQ(ReadLines(root + "/args").back(), "--resume");
   for (const char* bad : {"4", "0", "x"}) {
     const RunResult t = task(bad);
     EXPECT_EQ(t.exit_code, 2) << bad;
@@ -115,7 +107,7 @@ TEST(ExperimentEmit, SlurmRunsShardITaskIWithTheUsersFlagsThenTheMergeAfterAll) 
 
   const RunResult m = Bash("ARGS=" + root + "/args bash " + dir + "/merge.sbatch");
   ASSERT_EQ(m.exit_code, 0) << m.err;
-  EXPECT_EQ(Lines(root + "/args"),
+  EXPECT_EQ(ReadLines(root + "/args"),
             (std::vector<std::string>{"merge", root + "/out/shard_1", root + "/out/shard_2",
                                       root + "/out/shard_3", "--out=" + root + "/out"}));
 
@@ -128,7 +120,7 @@ TEST(ExperimentEmit, SlurmRunsShardITaskIWithTheUsersFlagsThenTheMergeAfterAll) 
   const RunResult s =
       Bash("PATH=" + root + "/fakeslurm:$PATH bash " + dir + "/submit.sh --partition=p");
   ASSERT_EQ(s.exit_code, 0) << s.err;
-  EXPECT_EQ(Lines(root + "/sbatch_calls"),
+  EXPECT_EQ(ReadLines(root + "/sbatch_calls"),
             (std::vector<std::string>{
                 "--parsable --partition=p " + dir + "/shards.sbatch",
                 "--parsable --dependency=afterok:4242 --partition=p " + dir + "/merge.sbatch"}));
@@ -190,10 +182,10 @@ TEST(ExperimentEmit, TheParallelScriptRunsTheShardsHereAndMergesToTheUnshardedRu
   ASSERT_EQ(p.exit_code, 0) << p.out << p.err;
   const std::optional<int> w = whole.Wait(120s);
   ASSERT_EQ(w, std::optional<int>(0)) << whole.Stderr();
-  EXPECT_EQ(Lines(par + "/shard_1/journal.jsonl").size(), 2u);  // header + its one episode
-  EXPECT_EQ(Lines(par + "/shard_2/journal.jsonl").size(), 2u);
+  EXPECT_EQ(ReadLines(par + "/shard_1/journal.jsonl").size(), 2u);  // header + its one episode
+  EXPECT_EQ(ReadLines(par + "/shard_2/journal.jsonl").size(), 2u);
   const std::string csv = launch::ReadTextFile(par + "/episodes.csv");
-  EXPECT_EQ(Lines(par + "/episodes.csv").size(), 3u) << csv;
+  EXPECT_EQ(ReadLines(par + "/episodes.csv").size(), 3u) << csv;
   EXPECT_EQ(csv, launch::ReadTextFile(root + "/whole/episodes.csv"));
   EXPECT_EQ(launch::ReadTextFile(par + "/table1.csv"),
             launch::ReadTextFile(root + "/whole/table1.csv"));

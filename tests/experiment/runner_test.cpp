@@ -25,14 +25,6 @@ namespace fs = std::filesystem;
 
 const std::string kExperiment = SourcePath("tests/experiment/data/small_experiment.yaml");
 
-std::vector<std::string> Lines(const std::string& path) {
-  std::vector<std::string> lines;
-  std::ifstream in(path);
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(line);
-  return lines;
-}
-
 // Runs pe_experiment on the small experiment, 2 episodes per scenario, with `extra` flags.
 RunResult Experiment(const std::string& out, std::vector<std::string> extra = {}) {
   std::vector<std::string> argv = {
@@ -52,7 +44,7 @@ RunResult Merge(std::vector<std::string> dirs, const std::string& out) {
 // Rewrites one field of a journal's header line.
 void EditHeader(const std::string& journal, const std::string& key, const std::string& sub,
                 const nlohmann::json& value) {
-  std::vector<std::string> lines = Lines(journal);
+  std::vector<std::string> lines = ReadLines(journal);
   ASSERT_FALSE(lines.empty());
   nlohmann::json h = nlohmann::json::parse(lines[0]);
   if (sub.empty()) {
@@ -70,23 +62,24 @@ TEST(ExperimentJournal, AKilledRunResumesToTheUninterruptedRunsOutputs) {
   const std::string fresh = root + "/fresh", killed = root + "/killed";
   const RunResult f = Experiment(fresh);
   ASSERT_EQ(f.exit_code, 0) << f.err;
-  ASSERT_EQ(Lines(fresh + "/journal.jsonl").size(), 5u);  // header + 4 episodes
+  ASSERT_EQ(ReadLines(fresh + "/journal.jsonl").size(), 5u);  // header + 4 episodes
 
   // -j 1, killed (SIGTERM) as soon as its first episode is in the journal.
   const std::string journal = killed + "/journal.jsonl";
   Process p({BinPath("pe_experiment"), kExperiment, "--episodes", "2", "-j", "1", "--out", killed});
   const auto deadline = std::chrono::steady_clock::now() + 120s;
-  while (Lines(journal).size() < 2 && std::chrono::steady_clock::now() < deadline && p.Running()) {
+  while (ReadLines(journal).size() < 2 && std::chrono::steady_clock::now() < deadline &&
+         p.Running()) {
     std::this_thread::sleep_for(20ms);
   }
-  ASSERT_GE(Lines(journal).size(), 2u) << "no episode journaled: " << p.Stderr();
+  ASSERT_GE(ReadLines(journal).size(), 2u) << "no episode journaled: " << p.Stderr();
   p.Signal(SIGTERM);
   const std::optional<int> code = p.Wait(60s);
   ASSERT_TRUE(code.has_value()) << "hung after SIGTERM";
   EXPECT_EQ(*code, 130) << p.Stderr();
   EXPECT_NE(p.Stderr().find("--resume"), std::string::npos) << p.Stderr();
   EXPECT_FALSE(fs::exists(killed + "/episodes.csv"));
-  const std::size_t kept = Lines(journal).size() - 1;
+  const std::size_t kept = ReadLines(journal).size() - 1;
   ASSERT_GE(kept, 1u);
   ASSERT_LT(kept, 4u) << "the run ended before the kill; nothing left to resume";
   const std::string before = launch::ReadTextFile(journal);
@@ -102,7 +95,7 @@ TEST(ExperimentJournal, AKilledRunResumesToTheUninterruptedRunsOutputs) {
       << r.err;
   const std::string after = launch::ReadTextFile(journal);
   EXPECT_EQ(after.substr(0, before.size()), before) << "resume rewrote journaled episodes";
-  const std::vector<std::string> lines = Lines(journal);
+  const std::vector<std::string> lines = ReadLines(journal);
   ASSERT_EQ(lines.size(), 5u);
   std::set<std::size_t> indices;
   for (std::size_t i = 1; i < lines.size(); ++i) {
@@ -131,7 +124,7 @@ TEST(ExperimentJournal, AResumeOfADifferentRunIsRefusedNamingTheDifference) {
       {BinPath("pe_experiment"), kExperiment, "--episodes", "1", "-j", "2", "--out", out}, 300s);
   ASSERT_EQ(f.exit_code, 0) << f.err;
   const std::string journal = out + "/journal.jsonl";
-  const nlohmann::json header = nlohmann::json::parse(Lines(journal).at(0));
+  const nlohmann::json header = nlohmann::json::parse(ReadLines(journal).at(0));
   EXPECT_NE(header.at("commit").get<std::string>(), "");
   EXPECT_EQ(header.at("experiment").at("sha256").get<std::string>().size(), 64u);
   EXPECT_EQ(header.at("binary").at("sha256").get<std::string>().size(), 64u);
@@ -195,7 +188,7 @@ TEST(ExperimentShards, MergedShardsEqualTheUnshardedRunAndBadMergesAreRefused) {
 
   // Each shard records what produced it and plays every second job of the fixed order.
   for (const auto& [dir, first] : {std::pair{s1, 0u}, std::pair{s2, 1u}}) {
-    const std::vector<std::string> lines = Lines(dir + "/journal.jsonl");
+    const std::vector<std::string> lines = ReadLines(dir + "/journal.jsonl");
     ASSERT_EQ(lines.size(), 3u) << dir;
     const nlohmann::json h = nlohmann::json::parse(lines[0]);
     EXPECT_EQ(h.at("shard").at("count").get<int>(), 2);
@@ -247,7 +240,7 @@ TEST(ExperimentShards, MergedShardsEqualTheUnshardedRunAndBadMergesAreRefused) {
   // A shard from another commit, binary or experiment file is refused, naming which.
   const std::string other = root + "/other";
   fs::copy(s2, other, fs::copy_options::recursive);
-  const nlohmann::json h = nlohmann::json::parse(Lines(s2 + "/journal.jsonl").at(0));
+  const nlohmann::json h = nlohmann::json::parse(ReadLines(s2 + "/journal.jsonl").at(0));
   const auto refused = [&](const std::string& what) {
     const RunResult r = Merge({s1, other}, root + "/m5");
     EXPECT_EQ(r.exit_code, 2) << what << ": " << r.err;

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -40,6 +41,14 @@ void RegisterTempDir(const std::string& dir) {
 }
 
 }  // namespace
+
+std::vector<std::string> ReadLines(const std::string& path) {
+  std::vector<std::string> lines;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
 
 std::string TempDir() {
   // mkdtemp, not pid + counter: a reused pid would find an old run's folder, files and all.

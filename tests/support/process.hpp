@@ -56,6 +56,8 @@ std::string UniqueLcmUrl();
 std::string BinPath(const std::string& command);
 // Path of a file in the source tree.
 std::string SourcePath(const std::string& relative);
+// The lines of a text file (none when it cannot be read).
+std::vector<std::string> ReadLines(const std::string& path);
 // A fresh temporary folder for this test, removed when the test program exits with every test
 // passed (kept when one failed, to be read).
 std::string TempDir();
