@@ -159,7 +159,10 @@ int Run(const Options& opt, int stop_fd) {
     << ",\"frames_sent\":" << c.frames_sent << ",\"frames_resent\":" << c.frames_resent
     << ",\"commands_received\":" << c.commands_received
     << ",\"commands_rejected\":" << c.commands_rejected
-    << ",\"commands_clamped\":" << c.commands_clamped;
+    << ",\"commands_clamped\":" << c.commands_clamped << ",\"digest\":{\"sensors\":\""
+    << pe::sim::DigestHex(sim.digest().sensors()) << "\",\"motor\":\""
+    << pe::sim::DigestHex(sim.digest().motor()) << "\",\"truth\":\""
+    << pe::sim::DigestHex(sim.digest().truth()) << "\"}";
   if (timing) {
     // Lockstep: wall time until every robot answered tick 0, and of the ticks after it.
     j << ",\"startup_wall_s\":" << timing->startup_wall_s

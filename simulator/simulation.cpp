@@ -80,10 +80,12 @@ void Simulation::FillFrame(int robot, pe::sensor_frame_t& f) {
   }
   f.num_robot_ids = static_cast<std::int16_t>(f.robot_ids.size());
   f.vision_range = scanner_.range_m();
+  digest_.AddFrame(f);
 }
 
 void Simulation::Step(const std::vector<WheelCommand>& commands) {
   if (state_.over()) return;
+  digest_.AddCommands(tick_, commands);
   for (int i = 0; i < world_.num_robots(); ++i) {
     world_.SetCommand(i, commands[static_cast<std::size_t>(i)]);
   }
@@ -94,6 +96,9 @@ void Simulation::Step(const std::vector<WheelCommand>& commands) {
   }
   ++tick_;
   rules_.AfterTick(elapsed_s(), state_);
+  pe::world_state_t truth;
+  FillTruth(truth);
+  digest_.AddTruth(truth);
 }
 
 void Simulation::Abort(const std::string& reason) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "simulator/episode.hpp"
+#include "simulator/episode_digest.hpp"
 #include "simulator/vision.hpp"
 #include "simulator/world.hpp"
 
@@ -47,6 +48,8 @@ class Simulation {
   void Abort(const std::string& reason);
 
   // TRUTH after the last step (tick = the tick whose commands were applied).
+  // Hashes of every frame filled, command applied and state stepped to so far.
+  const EpisodeDigest& digest() const { return digest_; }
   void FillTruth(pe::world_state_t& msg) const;
   void FillStatus(const LinkCounters& counters, pe::episode_status_t& msg) const;
 
@@ -57,6 +60,7 @@ class Simulation {
   EpisodeRules rules_;
   VisionScanner scanner_;
   EpisodeState state_;
+  EpisodeDigest digest_;
   std::int64_t tick_ = 0;
   // Scratch reused every tick.
   std::vector<Vec2> centres_;

@@ -101,6 +101,7 @@ nlohmann::json EpisodeResult::Summary() const {
   if (sim.contains("reason")) j["reason"] = sim["reason"];
   if (sim.contains("ticks")) j["ticks"] = sim["ticks"];
   if (sim.contains("frames_resent")) j["frames_resent"] = sim["frames_resent"];
+  if (sim.contains("digest")) j["digest"] = sim["digest"];
   return j;
 }
 
