@@ -96,9 +96,8 @@ void Simulation::Step(const std::vector<WheelCommand>& commands) {
   }
   ++tick_;
   rules_.AfterTick(elapsed_s(), state_);
-  pe::world_state_t truth;
-  FillTruth(truth);
-  digest_.AddTruth(truth);
+  FillTruth(digest_truth_);  // reused: no allocation per tick after the first
+  digest_.AddTruth(digest_truth_);
 }
 
 void Simulation::Abort(const std::string& reason) {

@@ -61,6 +61,7 @@ class Simulation {
   VisionScanner scanner_;
   EpisodeState state_;
   EpisodeDigest digest_;
+  pe::world_state_t digest_truth_;  // the state after the last step, for digest_
   std::int64_t tick_ = 0;
   // Scratch reused every tick.
   std::vector<Vec2> centres_;
