@@ -232,8 +232,9 @@ TEST_F(AgentProcess, ASlowAgentAnswersTheNewestFrameAndCountsTheOthers) {
 }
 
 // Real time at 20 Hz (a frame every 50 ms of wall time), an agent whose every deliberation takes
-// 60 ms: it steers from frames no older than two ticks, its planner runs at least once every 5
-// ticks, and the planner runs it passed over are counted as skipped in its summary.
+// 60 ms: it steers from fresh frames (answered in order, it would fall a tick further behind
+// every 5 ticks, 7 behind by the 40th; the bound leaves 2 ticks for a loaded machine), its planner
+// runs at least once every 5 ticks, and the planner runs it passed over are counted as skipped.
 TEST_F(AgentProcess, ASlowedAgentSteersFromFreshFramesAndPlansEveryFewTicksCountingTheSkipped) {
   const std::string summary = test::TempDir() + "/summary.json";
   test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
@@ -254,7 +255,7 @@ TEST_F(AgentProcess, ASlowedAgentSteersFromFreshFramesAndPlansEveryFewTicksCount
     }
   }
   EXPECT_GE(answers, kTicks / 4) << agent.Stderr();
-  EXPECT_LE(max_age, 2) << "steered from a frame more than two ticks old";
+  EXPECT_LE(max_age, 4) << "steered from a frame more than four ticks old: a backlog";
   EXPECT_EQ(agent.Stop(5000ms), 0) << agent.Stderr();
   std::ifstream in(summary);
   ASSERT_TRUE(in) << summary;
