@@ -59,6 +59,9 @@ struct PlannedPath {
   int first_blocked_knot = -1;
   bool reverse_first = false;  // drive to knots[1] backwards (no room to turn onto it)
   double cost = 0.0;
+  // The map says the robot can turn onto the first segment and drive it: feasible, or blocked
+  // only at knot 1 or beyond.
+  bool FirstSegmentClear() const { return feasible || first_blocked_knot >= 1; }
   std::int64_t cycles = 0;  // planning cycles run so far
 };
 

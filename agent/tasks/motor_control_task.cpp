@@ -86,10 +86,12 @@ void MotorControlTask::Run(AgentState& state) {
   // Backing off or driving the path's first segment backwards: the front range sensors say nothing
   // about a reverse move.
   if (b.avoid_obstacles && !(b.random_walk && walk_.backing_up()) && !reversing) {
-    // Following a feasible path, Algorithm 2 reacts only to what the map does not explain.
-    const bool on_feasible_path = following && state.path && state.path->feasible;
+    // Following a path whose first segment the map clears, Algorithm 2 reacts only to what the
+    // map does not explain. A path blocked further on counts too: reacting to the mapped wall
+    // beside the first segment turned the robot off it, against pure pursuit, tick after tick.
+    const bool on_clear_path = following && state.path && state.path->FirstSegmentClear();
     const AvoidanceResult r = AvoidObstacles(
-        on_feasible_path
+        on_clear_path
             ? UnexplainedReadings(state.frame.ranges, state.pose, footprint_, state.belief)
             : state.frame.ranges,
         desired, geometry_, period_s_);

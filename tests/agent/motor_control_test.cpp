@@ -88,6 +88,38 @@ TEST(MotorControl, AlgorithmTwoOverridesThePathNextToAWall) {
   EXPECT_LE(s.wheels.left + s.wheels.right, 1e-12);  // no forward motion
 }
 
+// A mapped wall beside the path's first straight, in the right range sensor's view: Algorithm 2
+// leaves it to the map while the map clears that straight, whether or not the path is blocked
+// further on, and reacts to it when the straight itself is blocked.
+TEST(MotorControl, AlgorithmTwoLeavesAMappedWallBesideAClearFirstSegmentToTheMap) {
+  const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
+  fake::TestWorld w = fake::EmptyWorld(c);
+  fake::FillBox(w.grid, {80 * kIn, 280 * kIn}, {200 * kIn, 289 * kIn});  // 11 in below the centre
+  const Pose2 pose{100 * kIn, 300 * kIn, 0.0};
+  const auto run = [&](bool feasible, int first_blocked_knot) {
+    MotorControlTask task(c, 0.05);
+    AgentState s;
+    s.pose = pose;
+    s.frame = fake::MakeFrame(c, w, s.pose, 0);
+    s.belief = w.grid;
+    s.behaviour.goal = Vec2(300 * kIn, 300 * kIn);
+    s.behaviour.avoid_obstacles = true;
+    PlannedPath path{{{100 * kIn, 300 * kIn}, {180 * kIn, 300 * kIn}, {180 * kIn, 200 * kIn}}};
+    path.feasible = feasible;
+    path.first_blocked_knot = first_blocked_knot;
+    s.path = path;
+    task.Run(s);
+    return s;
+  };
+  const AgentState blocked_at_robot = run(false, 0);
+  ASSERT_TRUE(blocked_at_robot.avoidance_active) << "the right sensor must see the wall";
+  for (const auto& [feasible, knot] : {std::pair{true, -1}, std::pair{false, 1}}) {
+    const AgentState s = run(feasible, knot);
+    EXPECT_FALSE(s.avoidance_active) << "feasible " << feasible << ", blocked at knot " << knot;
+    EXPECT_GT(s.wheels.left + s.wheels.right, 1.0);  // on along the straight
+  }
+}
+
 TEST(MotorControl, KeepsTheBodysCornersOffKnownObstacles) {
   const AgentConfig c = fake::TestConfig(Role::kEvader, "evader");
   fake::TestWorld w = fake::EmptyWorld(c);
