@@ -1,6 +1,6 @@
 // pe_agent: the robot firmware. Receives SENSORS_<id>, answers MOTOR_<id>.
 //   pe_agent --role pursuer|evader --id ID --config FILE [--policy parked|line|circle]
-//            [--lcm-url URL] [--summary-out FILE] [--quiet]
+//            [--lcm-url URL] [--monitor] [--summary-out FILE] [--quiet]
 //   pe_agent --config FILE --print-config   (every setting as it would run, as YAML; exit 0)
 //   pe_agent --print-settings-table agent|planner   (the settings schema as docs/DESIGN.md's
 //                                                    Markdown table, sections 13 and 11.7; exit 0)
@@ -53,6 +53,7 @@ int main(int argc, char** argv) {
   std::string lcm_url;
   std::string summary_out;
   bool quiet = false;
+  bool monitor = false;
   bool print_config = false;
   app.add_option("--role", role_name, "pursuer or evader (required unless --print-config)");
   app.add_option("--id", id, "robot id, the channel suffix (required unless --print-config)");
@@ -61,6 +62,8 @@ int main(int argc, char** argv) {
                  "scripted policy replacing the behaviour: parked, line, circle");
   app.add_option("--lcm-url", lcm_url, "LCM URL (default: LCM's own)");
   app.add_option("--summary-out", summary_out, "write the run's JSON summary here at exit");
+  app.add_flag("--monitor", monitor,
+               "publish TELEMETRY_<ID> and BELIEF_<ID>, for a viewer or logger");
   app.add_flag("--quiet", quiet, "no informational lines on stderr");
   int test_delay_ms = 0;
   app.add_option("--test-deliberate-delay-ms", test_delay_ms,
@@ -108,7 +111,7 @@ int main(int argc, char** argv) {
     // reports none and pe_sim does not check it.
     const std::optional<std::uint64_t> reported_seed =
         policy ? std::nullopt : std::optional<std::uint64_t>(config.seed);
-    LcmDriver driver(firmware, {lcm_url, quiet, test_delay_ms, reported_seed});
+    LcmDriver driver(firmware, {lcm_url, quiet, test_delay_ms, reported_seed, monitor});
     const int code = driver.Run([] { return g_stop != 0; });
     if (!summary_out.empty()) WriteSummary(firmware, summary_out);
     return code;

@@ -15,8 +15,12 @@ namespace {
 constexpr int kQueueCapacity = 1000;
 }  // namespace
 
-LcmBridge::LcmBridge(const std::string& url, const std::vector<std::string>& robot_ids, int stop_fd)
-    : lcm_(std::make_unique<lcm::LCM>(url)), robot_ids_(robot_ids), stop_fd_(stop_fd) {
+LcmBridge::LcmBridge(const std::string& url, const std::vector<std::string>& robot_ids, int stop_fd,
+                     bool monitor)
+    : lcm_(std::make_unique<lcm::LCM>(url)),
+      robot_ids_(robot_ids),
+      stop_fd_(stop_fd),
+      monitor_(monitor) {
   if (!lcm_->good()) {
     throw std::runtime_error(
         "cannot start LCM on '" + (url.empty() ? std::string("(default)") : url) +
@@ -58,7 +62,9 @@ void LcmBridge::OnMotor(const lcm::ReceiveBuffer* rbuf, int robot) {
 void LcmBridge::PublishFrame(int robot, const pe::sensor_frame_t& frame) {
   lcm_->publish(sensor_channels_[static_cast<std::size_t>(robot)], &frame);
 }
-void LcmBridge::PublishTruth(const pe::world_state_t& msg) { lcm_->publish("TRUTH", &msg); }
+void LcmBridge::PublishTruth(const pe::world_state_t& msg) {
+  if (monitor_) lcm_->publish("TRUTH", &msg);
+}
 void LcmBridge::PublishEpisode(const pe::episode_status_t& msg) { lcm_->publish("EPISODE", &msg); }
 void LcmBridge::PublishProvenance(const pe::provenance_t& msg) {
   lcm_->publish("PROVENANCE", &msg);

@@ -1,6 +1,7 @@
 #pragma once
-// The only part of the simulator that includes LCM: publishes SENSORS_<id>, TRUTH, EPISODE and
-// PROVENANCE, receives MOTOR_<id> (decoded by hand so that undecodable payloads are counted).
+// The only part of the simulator that includes LCM: publishes SENSORS_<id>, EPISODE, PROVENANCE
+// and (with monitor on) TRUTH, receives MOTOR_<id> (decoded by hand so that undecodable payloads
+// are counted).
 
 #include <memory>
 #include <string>
@@ -18,8 +19,11 @@ namespace pe::sim {
 class LcmBridge : public Bus {
  public:
   // Throws std::runtime_error with a hint (multicast route) when LCM cannot start. `stop_fd`
-  // (or -1) becomes readable when the process is asked to stop.
-  LcmBridge(const std::string& url, const std::vector<std::string>& robot_ids, int stop_fd);
+  // (or -1) becomes readable when the process is asked to stop. Without `monitor` (pe_sim
+  // --monitor) PublishTruth sends nothing: every process on the group receives every message,
+  // and an episode without a viewer or logger has no reader of TRUTH.
+  LcmBridge(const std::string& url, const std::vector<std::string>& robot_ids, int stop_fd,
+            bool monitor);
   ~LcmBridge() override;
 
   void SetCommandHandler(CommandHandler handler) override { handler_ = std::move(handler); }
@@ -43,6 +47,7 @@ class LcmBridge : public Bus {
   std::vector<std::string> sensor_channels_;
   std::vector<std::unique_ptr<MotorSink>> sinks_;
   int stop_fd_;
+  bool monitor_;
   CommandHandler handler_;
   pe::motor_command_t scratch_;
 };

@@ -42,6 +42,7 @@ struct Options {
   bool abort_on_silent_agent = false;
   pe::sim::FaultOptions faults;
   std::string truth_out;
+  bool monitor = false;
   bool quiet = false;
 };
 
@@ -93,7 +94,7 @@ int Run(const Options& opt, int stop_fd) {
 
   std::vector<std::string> ids;
   for (const pe::RobotSpec& r : scenario.robots) ids.push_back(r.id);
-  pe::sim::LcmBridge bridge(opt.lcm_url, ids, stop_fd);
+  pe::sim::LcmBridge bridge(opt.lcm_url, ids, stop_fd, opt.monitor);
   std::unique_ptr<pe::sim::TruthCsvBus> csv;
   if (!opt.truth_out.empty()) {
     csv = std::make_unique<pe::sim::TruthCsvBus>(bridge, scenario, opt.truth_out);
@@ -117,7 +118,8 @@ int Run(const Options& opt, int stop_fd) {
   if (!opt.quiet) {
     std::cerr << "pe_sim: " << scenario.path << " (" << scenario.robots.size() << " robots, map "
               << map.image_path << "), " << opt.mode << ", seed " << scenario.seed << ", nonce "
-              << nonce << ", LCM '" << opt.lcm_url << "'\n";
+              << nonce << ", LCM '" << opt.lcm_url << "'"
+              << (opt.monitor ? "" : "; no TRUTH on the bus (--monitor publishes it)") << "\n";
   }
 
   std::optional<pe::sim::LockstepTiming> timing;
@@ -227,6 +229,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   app.add_option("--truth-out", opt.truth_out,
                  "also write the ground-truth paths to this CSV file (tick,t_s,<ID>_x_m,...)");
+  app.add_flag("--monitor", opt.monitor,
+               "publish TRUTH every tick, for a viewer or logger (EPISODE and PROVENANCE are "
+               "always published)");
   app.add_flag("--quiet", opt.quiet, "no start-up line on stderr");
   try {
     app.parse(argc, argv);

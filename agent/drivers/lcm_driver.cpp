@@ -161,8 +161,9 @@ void LcmDriver::Serve(const SensorFrame& frame) {
     if (options_.test_deliberate_delay_ms > 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(options_.test_deliberate_delay_ms));
     }
-    if (fw_.TakeTelemetryDue()) PublishTelemetry();
-    if (fw_.TakeBeliefDue()) PublishBelief();
+    // Taken whether or not they are sent, so that the firmware runs the same without --monitor.
+    if (fw_.TakeTelemetryDue() && options_.monitor) PublishTelemetry();
+    if (fw_.TakeBeliefDue() && options_.monitor) PublishBelief();
   }
 }
 
@@ -241,7 +242,8 @@ void LcmDriver::PublishBelief() {
 
 int LcmDriver::Run(const std::function<bool()>& should_stop) {
   Info("listening on SENSORS_" + fw_.config().robot_id +
-       (options_.lcm_url.empty() ? std::string() : " at " + options_.lcm_url));
+       (options_.lcm_url.empty() ? std::string() : " at " + options_.lcm_url) +
+       (options_.monitor ? "" : "; no TELEMETRY/BELIEF on the bus (--monitor publishes them)"));
   int code = 0;
   while (!should_stop()) {
     int got = lcm_->handleTimeout(kPollMs);

@@ -1,8 +1,9 @@
 #pragma once
 // The agent's LCM driver: the only place in agent/ that knows LCM. Subscribes to nothing but
 // SENSORS_<id>, converts frames to the HAL struct, hands them to the firmware, and publishes
-// MOTOR_<id>, TELEMETRY_<id> (agent_telemetry_t) and BELIEF_<id> (belief_map_t, deflated:
-// common/belief_code.hpp). Holds the watchdog (monotonic clock: the hardware boundary).
+// MOTOR_<id> and, with monitor on, TELEMETRY_<id> (agent_telemetry_t) and BELIEF_<id>
+// (belief_map_t, deflated: common/belief_code.hpp). Holds the watchdog (monotonic clock: the
+// hardware boundary).
 
 #include <cstdint>
 #include <functional>
@@ -28,6 +29,9 @@ struct DriverOptions {
   // The seed every command reports (the seed handshake, lcmtypes/README.md): the configuration's,
   // or none for an agent that draws no random numbers (a scripted policy).
   std::optional<std::uint64_t> reported_seed;
+  // Publish TELEMETRY_<id> and BELIEF_<id> (pe_agent --monitor). Off, the telemetry task still
+  // runs (the summary file needs it) but nothing is encoded or sent: only tools read them.
+  bool monitor = false;
 };
 
 class LcmDriver {

@@ -186,7 +186,7 @@ TEST_F(AgentProcess, NoStopOnSilenceWhenTurnedOff) {
 
 TEST_F(AgentProcess, PublishesTelemetryWithCounters) {
   test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
-                       config_file_, "--lcm-url", url_, "--quiet"});
+                       config_file_, "--lcm-url", url_, "--quiet", "--monitor"});
   ASSERT_TRUE(Handshake()) << agent.Stderr();
   for (int tick = 1; tick <= 10; ++tick) ASSERT_TRUE(AnswerFor(tick));
   Send(5);  // stale
@@ -201,6 +201,18 @@ TEST_F(AgentProcess, PublishesTelemetryWithCounters) {
   EXPECT_EQ(t.frames_accepted, 13);
   EXPECT_EQ(t.num_tasks, static_cast<int16_t>(t.task_names.size()));
   EXPECT_EQ(agent.Stop(3000ms), 0);
+}
+
+// Without --monitor nothing but MOTOR_<ID> is published: the telemetry that ticks 0, 4 and 8
+// would carry is not sent.
+TEST_F(AgentProcess, PublishesNoTelemetryWithoutMonitor) {
+  test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
+                       config_file_, "--lcm-url", url_, "--quiet"});
+  ASSERT_TRUE(Handshake()) << agent.Stderr();
+  for (int tick = 1; tick <= 10; ++tick) ASSERT_TRUE(AnswerFor(tick));
+  PumpUntil([] { return false; }, 200ms);  // what was sent has arrived
+  EXPECT_TRUE(listener_.telemetry.empty()) << listener_.telemetry.size() << " telemetry messages";
+  EXPECT_EQ(agent.Stop(3000ms), 0) << agent.Stderr();
 }
 
 // Real time, an agent slower than a tick: frames queue up while it deliberates. It answers the

@@ -42,7 +42,7 @@ Episode RunPeRun(const std::vector<std::string>& extra) {
   EXPECT_TRUE(recorder.good());
   const std::string work = TempDir() + "/episode";
   std::vector<std::string> argv = {BinPath("pe_run"), kArena,       "--lcm-url", url,
-                                   "--record",        "--work-dir", work};
+                                   "--record",        "--work-dir", work,        "--monitor"};
   argv.insert(argv.end(), extra.begin(), extra.end());
   const RunResult r = pe::test::Run(argv, 300s);
   EXPECT_EQ(r.exit_code, 0) << r.err;
@@ -114,7 +114,7 @@ TEST(Episode, KilledAgentAbortsTheEpisodeNamingTheRobot) {
                   dir + "/agent_E1.yaml", "--lcm-url", url, "--quiet"});
   std::this_thread::sleep_for(200ms);
   Process sim({BinPath("pe_sim"), kArena, "--mode", "lockstep", "--lcm-url", url, "--quiet",
-               "--silence-timeout-s", "2"});
+               "--monitor", "--silence-timeout-s", "2"});
   const auto deadline = std::chrono::steady_clock::now() + 60s;
   while (recorder.LastTick() < 60 && std::chrono::steady_clock::now() < deadline && sim.Running()) {
     std::this_thread::sleep_for(5ms);

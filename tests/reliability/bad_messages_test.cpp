@@ -153,7 +153,7 @@ TEST(BadMessages, JunkOnTheBusIsRejectedOrClampedCountedAndTheEpisodeEndsNormall
   Process pursuer(AgentArgv("pursuer", "P1", cfg.pursuer_yaml, url));
   const std::string evader_summary = TempDir() + "/summary_E1.json";
   std::vector<std::string> evader_argv = AgentArgv("evader", "E1", cfg.evader_yaml, url);
-  evader_argv.insert(evader_argv.end(), {"--summary-out", evader_summary});
+  evader_argv.insert(evader_argv.end(), {"--summary-out", evader_summary, "--monitor"});
   Process evader(evader_argv);
   Sprayer sprayer(url, "E1");
   Process sim({BinPath("pe_sim"), ArenaScenario(), "--mode", "lockstep", "--seed", "4", "--lcm-url",
@@ -197,13 +197,20 @@ TEST(BadMessages, JunkOnTheBusIsRejectedOrClampedCountedAndTheEpisodeEndsNormall
   EXPECT_GT(episodes.back().commands_rejected, 0);
 }
 
+// The evader's command line with --monitor: the tests read its TELEMETRY_E1.
+std::vector<std::string> MonitoredAgentArgv(const std::string& config, const std::string& url) {
+  std::vector<std::string> a = AgentArgv("evader", "E1", config, url);
+  a.push_back("--monitor");
+  return a;
+}
+
 // One pe_agent (evader E1) on a bus of its own, fed hand-made frames by the test.
 struct LoneAgent {
   LoneAgent()
       : cfg(WriteConfigs(ArenaScenario(), "4")),
         url(UniqueLcmUrl()),
         out(url, "MOTOR_E1|TELEMETRY_E1"),
-        evader(AgentArgv("evader", "E1", cfg.evader_yaml, url)),
+        evader(MonitoredAgentArgv(cfg.evader_yaml, url)),
         lcm(url) {}
 
   static pe::sensor_frame_t Frame(std::int64_t tick) { return HandFrame(tick, 99); }

@@ -15,10 +15,11 @@ namespace {
 
 using namespace std::chrono_literals;
 
+// --monitor: a test reads TRUTH.
 std::vector<std::string> SimArgv(const std::string& seed, const std::string& url) {
   return {
       BinPath("pe_sim"), ArenaScenario(), "--mode", "lockstep", "--seed", seed, "--lcm-url", url,
-      "--quiet"};
+      "--quiet",         "--monitor"};
 }
 
 TEST(SeedHandshake, AnAgentConfiguredForAnotherSeedAbortsTheEpisodeNamingBothSeeds) {

@@ -100,7 +100,7 @@ TEST(ProcessDeath, KilledSimulatorLeavesAgentsCommandingZeroAndExitingOnTheirOwn
   Process pursuer(AgentArgv("pursuer", "P1", cfg.pursuer_yaml, url));
   Process evader(AgentArgv("evader", "E1", cfg.evader_yaml, url));
   Process sim({BinPath("pe_sim"), ArenaScenario(), "--mode", "lockstep", "--seed", "6", "--lcm-url",
-               url, "--quiet"});
+               url, "--quiet", "--monitor"});
   ASSERT_TRUE(WaitUntil([&] { return LastTruthTick(motors) >= 40 || !sim.Running(); }, 60s));
   ASSERT_TRUE(sim.Running()) << sim.Stdout();
   sim.Signal(SIGKILL);

@@ -9,9 +9,11 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -23,6 +25,19 @@ namespace pe::test {
 
 inline const std::string& ArenaScenario() {
   static const std::string path = SourcePath("maps/scenarios/arena_0pct.yaml");
+  return path;
+}
+
+// The open scenario with a short time limit, its map path made absolute.
+inline std::string ShortOpenScenario(double time_limit_s) {
+  const std::string path = TempDir() + "/open_short.yaml";
+  std::ifstream in(SourcePath("maps/scenarios/open.yaml"));
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  text.replace(text.find("../open.yaml"), 12, SourcePath("maps/open.yaml"));
+  text.replace(text.find("time_limit_s: 120"), 17, "time_limit_s: " + std::to_string(time_limit_s));
+  std::ofstream(path) << text;
   return path;
 }
 

@@ -16,19 +16,6 @@ namespace {
 
 using namespace std::chrono_literals;
 
-// The open scenario with a short time limit, its map path made absolute.
-std::string ShortOpenScenario(double time_limit_s) {
-  const std::string path = TempDir() + "/open_short.yaml";
-  std::ifstream in(SourcePath("maps/scenarios/open.yaml"));
-  std::stringstream s;
-  s << in.rdbuf();
-  std::string text = s.str();
-  text.replace(text.find("../open.yaml"), 12, SourcePath("maps/open.yaml"));
-  text.replace(text.find("time_limit_s: 120"), 17, "time_limit_s: " + std::to_string(time_limit_s));
-  std::ofstream(path) << text;
-  return path;
-}
-
 // Answers P1's frames with full speed ahead up to tick `last_tick`, then goes silent.
 class ShortLivedAgent {
  public:
@@ -77,7 +64,7 @@ TEST(Watchdog, SimulatorStopsARobotWithin250msOfSimulatedTimeAfterItsLastCommand
   RawListener truth(url, "TRUTH");
   ShortLivedAgent agent(url, 30);
   Process sim({BinPath("pe_sim"), ShortOpenScenario(3.0), "--mode", "realtime", "--speed", "2",
-               "--lcm-url", url, "--quiet", "--watchdog-s", "0.25"});
+               "--lcm-url", url, "--quiet", "--monitor", "--watchdog-s", "0.25"});
   const auto code = sim.Wait(30s);
   ASSERT_TRUE(code.has_value());
   EXPECT_EQ(*code, 0) << sim.Stderr();

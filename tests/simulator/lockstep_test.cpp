@@ -197,8 +197,9 @@ std::string Field(const std::string& json, const std::string& key) {
 
 std::vector<std::string> SimArgs(const std::string& scenario, const std::string& url,
                                  std::vector<std::string> extra) {
-  std::vector<std::string> a = {BinPath("pe_sim"), scenario,    "--nonce", std::to_string(kNonce),
-                                "--quiet",         "--lcm-url", url};
+  // --monitor: the tests read TRUTH.
+  std::vector<std::string> a = {BinPath("pe_sim"), scenario,    "--nonce",   std::to_string(kNonce),
+                                "--quiet",         "--monitor", "--lcm-url", url};
   a.insert(a.end(), extra.begin(), extra.end());
   return a;
 }

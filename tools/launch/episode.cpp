@@ -142,6 +142,7 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
   }();
   result.seed = configs.seed;
   const std::string& dir = result.work_dir;
+  const bool monitor = request.monitor || !request.log_path.empty();
 
   std::unique_ptr<ChildProcess> logger;
   std::unique_ptr<ChildProcess> sim;
@@ -167,6 +168,7 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
     if (request.mode == "realtime") {
       sim_argv.insert(sim_argv.end(), {"--speed", std::to_string(request.speed)});
     }
+    if (monitor) sim_argv.push_back("--monitor");
     if (request.record) sim_argv.insert(sim_argv.end(), {"--truth-out", dir + "/truth.csv"});
     sim_argv.insert(sim_argv.end(), request.sim_args.begin(), request.sim_args.end());
     sim = std::make_unique<ChildProcess>(sim_argv, dir + "/sim.out", dir + "/sim.err");
@@ -179,6 +181,7 @@ EpisodeResult RunEpisode(const EpisodeRequest& request) {
           it != request.policy_by_role.end()) {
         argv.insert(argv.end(), {"--policy", it->second});
       }
+      if (monitor) argv.push_back("--monitor");
       if (request.record) {
         argv.insert(argv.end(), {"--summary-out", dir + "/summary_" + agent.id + ".json"});
       }

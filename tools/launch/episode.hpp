@@ -24,6 +24,10 @@ struct EpisodeRequest {
   // "lcm-logger" (Debian's, whose 30-message queue drops messages of a fast lockstep episode).
   // Both write LCM's log-file format, so lcm-logplayer and pe_log read either.
   std::string logger = "pe_log";
+  // pe_sim and the agents publish the monitor channels (TRUTH, TELEMETRY_<ID>, BELIEF_<ID>) for
+  // a viewer or test listening on lcm_url. A log (log_path) turns it on; --record does not need it
+  // (its records are files).
+  bool monitor = false;
   std::string work_dir;  // configs and process output; "" = a temporary folder
   bool keep_work_dir = false;
   // Record the episode into work_dir: pe_sim's ground truth (truth.csv) and each agent's own

@@ -11,6 +11,8 @@
 // With --baseline-bin DIR, another build's pe_bench_lockstep (for example the parent commit's)
 // plays the same seeds, one episode each, alternating with this build's, and both are printed
 // with the ratio of this build's rtf to the baseline's.
+// --monitor: this build's episodes publish the monitor channels (TRUTH, TELEMETRY, BELIEF), as a
+// logged or viewed episode does; the baseline is run without it (builds before it always did).
 
 #include <sys/resource.h>
 #include <unistd.h>
@@ -172,6 +174,7 @@ int main(int argc, char** argv) {
   int episodes = 5;
   std::int64_t first_seed = 1;
   std::string pursuer_policy, evader_policy, baseline_bin;
+  bool monitor = false;
   app.add_option("scenario", scenario, "Scenario YAML file")->capture_default_str();
   app.add_option("--episodes", episodes, "Number of episodes")
       ->check(CLI::Range(1, 10000))
@@ -185,6 +188,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(policies));
   app.add_option("--evader-policy", evader_policy, "scripted evader (parked, line, circle)")
       ->check(CLI::IsMember(policies));
+  app.add_flag("--monitor", monitor,
+               "this build's episodes publish TRUTH, TELEMETRY and BELIEF (not passed to the "
+               "baseline)");
   app.add_option("--baseline-bin", baseline_bin,
                  "bin folder of another build: its pe_bench_lockstep plays the same seeds, "
                  "alternating with this build's")
@@ -221,6 +227,7 @@ int main(int argc, char** argv) {
       pe::launch::EpisodeRequest request;
       request.scenario_path = scenario;
       request.seed = seed;
+      request.monitor = monitor;
       if (!pursuer_policy.empty()) request.policy_by_role["pursuer"] = pursuer_policy;
       if (!evader_policy.empty()) request.policy_by_role["evader"] = evader_policy;
       const auto run_ours = [&] {
@@ -269,6 +276,7 @@ int main(int argc, char** argv) {
   out["first_seed"] = first_seed;
   out["pursuer_policy"] = pursuer_policy.empty() ? "intelligent" : pursuer_policy;
   out["evader_policy"] = evader_policy.empty() ? "intelligent" : evader_policy;
+  out["monitor"] = monitor;
   out["load_average"] = {load_before, LoadAverage()};
   out["agent_settings"] = agent_settings;
   if (!baseline_bin.empty()) {

@@ -41,14 +41,20 @@ class Recorder {
     ev.data = buf->data;
     if (file_.writeEvent(&ev) != 0) ++failed_;
     ++events_;
+    if (channel == "TRUTH") ++truths_;
+    if (channel == "EPISODE") ++episodes_;
   }
   std::int64_t events() const { return events_; }
+  // An episode heard without its TRUTH: pe_sim was started without --monitor.
+  bool truth_missing() const { return episodes_ > 0 && truths_ == 0; }
   std::int64_t failed() const { return failed_; }
 
  private:
   lcm::LogFile& file_;
   std::int64_t events_ = 0;
   std::int64_t failed_ = 0;
+  std::int64_t truths_ = 0;
+  std::int64_t episodes_ = 0;
 };
 
 int Record(const std::string& path, std::string url) {
@@ -68,6 +74,10 @@ int Record(const std::string& path, std::string url) {
   while (lcm.handleTimeout(0) > 0) {
   }  // what is already queued
   std::cerr << "pe_log: recorded " << recorder.events() << " events to " << path << "\n";
+  if (recorder.truth_missing()) {
+    std::cerr << "pe_log: warning: EPISODE but no TRUTH recorded: start pe_sim and the agents "
+                 "with --monitor (pe_run --log does)\n";
+  }
   return recorder.failed() > 0 ? 1 : 0;
 }
 

@@ -45,6 +45,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"pe_log", "lcm-logger"}))
       ->capture_default_str();
   app.add_option("--lcm-url", request.lcm_url, "LCM URL (default: a fresh port, ttl=0)");
+  app.add_flag("--monitor", request.monitor,
+               "pe_sim and the agents publish TRUTH, TELEMETRY_<ID> and BELIEF_<ID> (for a live "
+               "pe_view on --lcm-url); --log turns it on");
   app.add_option("--work-dir", request.work_dir, "Keep configurations and process output here");
   app.add_flag("--record", request.record,
                "With --work-dir: pe_sim writes truth.csv and each agent summary_<ID>.json there");

@@ -165,6 +165,7 @@ int RunLive(const Options& opt) {
   const Clock::time_point start = Clock::now();
   Clock::time_point next_show = start;
   std::optional<Clock::time_point> ended;  // when the final EPISODE arrived
+  bool truth_warned = false;
   if (opt.window) cv::namedWindow(kWindow, cv::WINDOW_AUTOSIZE);
 
   while (!g_stop) {
@@ -196,6 +197,12 @@ int RunLive(const Options& opt) {
       const int key = cv::waitKey(1);
       if (key == 'q' || key == 27) break;
       next_show = now + std::chrono::duration_cast<Clock::duration>(frame_wall);
+    }
+    // EPISODE comes once a simulated second, TRUTH every tick: EPISODE alone means no monitor.
+    if (!truth_warned && !log.episodes().empty() && log.truth().empty()) {
+      std::cerr << "pe_view: EPISODE heard but no TRUTH: start pe_sim and the agents with "
+                   "--monitor (pe_run --monitor)\n";
+      truth_warned = true;
     }
     if (log.FinalEpisode() != nullptr && !ended) ended = now;
     // After the end, a moment for the last messages, then finish (a window stays until closed).
