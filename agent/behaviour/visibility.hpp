@@ -26,6 +26,13 @@ namespace pe::behaviour {
 // for many seeds use VisibilityField::Score, which gives the same numbers much faster.
 double VisibilityScore(const OccupancyGrid& belief, Vec2 p, int rays, double max_range_m);
 
+// Whether the field's marches may use the CPU's vector instructions (AVX2, on x86-64 CPUs that have
+// them; the same lengths bit for bit as the scalar march). On by default; for tests and
+// benchmarks. Returns the previous setting.
+bool SetVectorMarch(bool enabled);
+// True when this build and CPU have the vector march.
+bool VectorMarchAvailable();
+
 // Per-direction constants of ray marching, computed once for a set of directions and shared by
 // every origin (a seed choice casts the same 180 directions from 256 seeds).
 struct RayConst {

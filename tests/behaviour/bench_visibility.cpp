@@ -1,5 +1,6 @@
 // bench_visibility: Algorithm 3 (maximum visibility) on a 600 x 600 map at 1 in per cell,
-// 256 seeds x 180 rays of 240 in (issue 4; target under 2 ms on one core for the scoring).
+// 256 seeds x 180 rays of 240 in (issue 4; issue 16's target: at most 1 ms for BM_MaxVisibility
+// on the arena).
 //
 // Map: --map=FILE.yaml, else $PE_BENCH_MAP, else maps/arena.yaml of the source tree when it
 // exists, else a seeded random 600 x 600 obstacle field (about 14 % obstacles: boxes, thin walls,
@@ -11,7 +12,8 @@
 // transform), reachability + candidates (flood fill), the whole re-choose from scratch, the
 // re-choose after a few new obstacle cells (incremental field update, what the pursuer does while
 // mapping), the incremental update alone, and the exact 4-connected CastRay doing the same
-// scoring, for comparison.
+// scoring, for comparison. BM_MaxVisibilityScalar is BM_MaxVisibility without the vector march
+// (what CPUs without AVX2 run); the context's vector_march says which BM_MaxVisibility used.
 //
 // Seeds, rays, range and clearances are the agent's own (AgentConfig{}'s, through the pursuer's
 // adapter), printed in the context.
@@ -126,6 +128,13 @@ void BM_MaxVisibility(benchmark::State& state) {
   AddContext(state);
 }
 BENCHMARK(BM_MaxVisibility)->Unit(benchmark::kMillisecond);
+
+void BM_MaxVisibilityScalar(benchmark::State& state) {
+  const bool was = SetVectorMarch(false);
+  BM_MaxVisibility(state);
+  SetVectorMarch(was);
+}
+BENCHMARK(BM_MaxVisibilityScalar)->Unit(benchmark::kMillisecond);
 
 void BM_FieldBuild(benchmark::State& state) {
   VisibilityField field;
@@ -300,6 +309,7 @@ int main(int argc, char** argv) {
   }
   benchmark::AddCustomContext("seed_clearance_m", std::to_string(s.seed_clearance_m));
   benchmark::AddCustomContext("passage_clearance_m", std::to_string(s.passage_clearance_m));
+  benchmark::AddCustomContext("vector_march", VectorMarchAvailable() ? "avx2" : "none");
   benchmark::AddCustomContext("map", g_map_name);
   benchmark::AddCustomContext("map_cells",
                               std::to_string(g_map.width()) + "x" + std::to_string(g_map.height()));

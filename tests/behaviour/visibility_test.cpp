@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
+#include <vector>
 
 #include "agent/behaviour/modes.hpp"
 #include "agent/behaviour/smart_seeding.hpp"
@@ -563,6 +565,92 @@ TEST(VisibilityTest, AFieldAssignedFromAnotherMapIsNotTakenForTheCachedOne) {
   const std::vector<CellIndex> wall{{30, 10}, {30, 11}};
   other.AddBlocked(wall);
   EXPECT_FALSE(cache.Update(other, In(20, 40), s).Contains(In(100, 40)));
+}
+
+// The seed choice against a plain reference: every seed drawn as Algorithm 3 draws them, scored in
+// full as the sum, in ray order, of single rays cast one at a time (VisibilityField::CastRay, the
+// one-ray march, no vector code, no pruning), the best kept with the first-drawn tie rule. The
+// fast path (pruned, reordered, vectorised where the CPU has it) must choose the same seed with
+// the same score, bit for bit, on random beliefs (with unknown regions) and robot poses.
+void ExpectTheReferenceChoice(std::uint64_t last_seed) {
+  const SeedSettings settings;
+  const std::vector<Vec2> dirs = RayDirections(settings.rays);
+  const auto reference_score = [&](const VisibilityField& field, const Vec2& p) {
+    double sum = 0.0;
+    for (const Vec2& d : dirs) sum += field.CastRay(p, d, settings.max_range_m);
+    return sum;
+  };
+  int chosen = 0;
+  for (std::uint64_t seed = 1; seed <= last_seed; ++seed) {
+    const OccupancyGrid g = RandomField(300, seed);
+    const VisibilityField field(g);
+    std::mt19937_64 pose_rng(seed);
+    std::uniform_real_distribution<double> coord(0.0, 300 * kIn);
+    const Vec2 robot(coord(pose_rng), coord(pose_rng));
+    const ReachableSet reach(field, robot, settings.passage_clearance_m, settings.start_radius_m);
+    const SeedCandidates cands(field, reach, settings.seed_clearance_m);
+    if (cands.empty()) continue;
+    ++chosen;
+    // The pursuer's unknown-area bonus has the same shape: a per-seed term added to the sum.
+    const auto bonus = [](const Vec2& p) { return 3.0 * std::sin(40.0 * p.x()) + p.y(); };
+    for (int variant = 0; variant < 3; ++variant) {
+      std::mt19937_64 rng(seed * 1000 + static_cast<std::uint64_t>(variant));
+      std::mt19937_64 same = rng;
+      const bool maximise = variant != 2;
+      const std::optional<VisibilityChoice> fast =
+          variant == 0   ? MaxVisibility(field, cands, settings, rng)
+          : variant == 1 ? MaxVisibility(field, cands, settings, rng, bonus)
+                         : MinVisibility(field, cands, settings, rng);
+      ASSERT_TRUE(fast.has_value());
+      std::optional<VisibilityChoice> ref;
+      for (const Vec2& p : cands.Uniform(settings.num_seeds, same)) {
+        const double score = reference_score(field, p) + (variant == 1 ? bonus(p) : 0.0);
+        if (!ref || (maximise ? score > ref->score : score < ref->score)) {
+          ref = VisibilityChoice{p, score};
+        }
+      }
+      EXPECT_EQ(fast->point, ref->point) << "seed " << seed << " variant " << variant;
+      EXPECT_EQ(fast->score, ref->score) << "seed " << seed << " variant " << variant;
+    }
+  }
+  EXPECT_GE(chosen, static_cast<int>(last_seed / 2));
+}
+
+TEST(VisibilityTest, FastSeedChoiceEqualsAPlainReference) { ExpectTheReferenceChoice(100); }
+
+// The same with the scalar march (what CPUs without the vector march run).
+TEST(VisibilityTest, ScalarSeedChoiceEqualsAPlainReference) {
+  const bool was = SetVectorMarch(false);
+  ExpectTheReferenceChoice(30);
+  SetVectorMarch(was);
+}
+
+// Many rays at once (the vectorised march where the CPU has it) give each ray's single-ray length
+// bit for bit, with fewer rays than lanes, more, and from off the map; and so does a bounded
+// march, which takes the rays in another order.
+TEST(VisibilityTest, CastRaysEqualsSingleRaysBitForBit) {
+  const OccupancyGrid g = RandomField(300, 23);
+  const VisibilityField field(g);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coord(-0.2, 300 * kIn + 0.2);
+  for (const int n : {1, 7, 16, 24, 25, 37, 180, 191, 256, 300, 1000}) {
+    const std::vector<Vec2> dirs = RayDirections(n);
+    const RayTable table(dirs);
+    std::vector<double> out(dirs.size());
+    for (int i = 0; i < 50; ++i) {
+      const Vec2 o(coord(rng), coord(rng));
+      field.CastRays(o, table, 240 * kIn, out);
+      double sum = 0.0;
+      for (std::size_t k = 0; k < dirs.size(); ++k) {
+        const double single = field.CastRay(o, dirs[k], 240 * kIn);
+        ASSERT_EQ(out[k], single) << "ray " << k << " of " << n;
+        sum += single;
+      }
+      EXPECT_EQ(field.Score(o, table, 240 * kIn), sum);
+      // Bounded, with bounds it never reaches (the rays taken in another order): the same sum.
+      EXPECT_EQ(field.BoundedScore(o, table, 240 * kIn, {-1.0, 1e300}), sum);
+    }
+  }
 }
 
 }  // namespace
