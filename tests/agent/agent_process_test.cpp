@@ -246,7 +246,7 @@ TEST_F(AgentProcess, ASlowAgentAnswersTheNewestFrameAndCountsTheOthers) {
 // Real time at 20 Hz (a frame every 50 ms of wall time), an agent whose every deliberation takes
 // 60 ms: it steers from fresh frames (answered in order, it would fall a tick further behind
 // every 5 ticks, 7 behind by the 40th; the bound leaves 2 ticks for a loaded machine), its planner
-// runs at least once every 5 ticks, and the planner runs it passed over are counted as skipped.
+// runs at least once every few ticks, and the planner runs it passed over are counted as skipped.
 TEST_F(AgentProcess, ASlowedAgentSteersFromFreshFramesAndPlansEveryFewTicksCountingTheSkipped) {
   const std::string summary = test::TempDir() + "/summary.json";
   test::Process agent({test::BinPath("pe_agent"), "--role", "evader", "--id", "evader", "--config",
@@ -277,7 +277,9 @@ TEST_F(AgentProcess, ASlowedAgentSteersFromFreshFramesAndPlansEveryFewTicksCount
     if (t["name"] == "planner") planner = &t;
   }
   ASSERT_NE(planner, nullptr) << j["tasks"].dump();
-  EXPECT_LE((*planner)["max_gap_s"].get<double>(), 5 * 0.05 + 1e-9) << planner->dump();
+  // Every 5 ticks on a quiet machine; 8 leaves room for load (0.35 s seen at load 15), and a
+  // planner that stopped running would show the whole 2 s.
+  EXPECT_LE((*planner)["max_gap_s"].get<double>(), 8 * 0.05 + 1e-9) << planner->dump();
   // A run every 50 ms was due; at one frame per 60 ms about one in six was passed over, and
   // every due run either ran or is counted as skipped.
   EXPECT_GE((*planner)["skipped"].get<int>(), kTicks / 10) << planner->dump();
