@@ -26,6 +26,7 @@ add_library(pe_agent_core STATIC
   reactive/random_walk.cpp
   reactive/trail.cpp
   reactive/pure_pursuit.cpp
+  reactive/turn_arc.cpp
   tasks/behaviour_task.cpp
   tasks/mapping_task.cpp
   tasks/motor_control_task.cpp

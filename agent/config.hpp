@@ -113,6 +113,7 @@ struct ControlConfig {
   double random_walk_s = 3.0;
   double circle_radius_m = 1.0;  // --policy circle
   double turn_accel_rps2 = 40.0;
+  double turn_radius_m = 0.12;  // turning round on an arc (reactive/turn_arc.hpp); 0: in place
   bool blocked_reflex = true;
 };
 

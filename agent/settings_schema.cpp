@@ -254,6 +254,10 @@ std::vector<Setting> MakeSchema() {
                    "path following: largest change of commanded turn rate per second (keeps a "
                    "switch of best path from jerking the robot)",
                    PE_FIELD(c.control.turn_accel_rps2)));
+  v.push_back(Real("control.turn_radius_m", "m", Closed(0, 1), 0.12, "",
+                   "path following: turning round (the carrot over 60 degrees off) goes on an "
+                   "arc of this radius where the map leaves room for its sweep; 0 turns in place",
+                   PE_FIELD(c.control.turn_radius_m)));
   v.push_back(Flag("control.blocked_reflex", true,
                    "held in place while commanded to move: try escape motions",
                    PE_FIELD(c.control.blocked_reflex)));

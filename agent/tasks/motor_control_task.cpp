@@ -8,6 +8,7 @@
 #include "agent/reactive/known_obstacles.hpp"
 #include "agent/reactive/obstacle_avoidance.hpp"
 #include "agent/reactive/pure_pursuit.hpp"
+#include "agent/reactive/turn_arc.hpp"
 #include "agent/state.hpp"
 #include "common/geometry.hpp"
 #include "common/grid.hpp"
@@ -24,6 +25,8 @@ constexpr double kTravelM = 12.0 * kMetresPerInch;
 // The trail keeps a point every 2 in, enough for the walk's back-up distance and some.
 constexpr double kTrailSpacingM = 2.0 * kMetresPerInch;
 constexpr std::size_t kTrailPoints = 40;
+// A carrot this far off the heading is about as near one way round as the other.
+constexpr double kEitherWayRad = 5.0 * kPi / 6.0;
 
 }  // namespace
 
@@ -33,11 +36,29 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
       period_s_(period_s),
       lookahead_m_(config.control.lookahead_m),
       max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
+      turn_radius_m_(config.control.turn_radius_m),
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
       trail_(kTrailSpacingM, kTrailPoints),
       turn_round_(kTurnedRoundRad, kTravelM),
       walk_(geometry_, config.seed ^ kSeedSalt),
       blocked_reflex_(config.control.blocked_reflex) {}
+
+Twist MotorControlTask::SteerForward(const AgentState& state, const Vec2& carrot) const {
+  const Twist t = SteerToCarrot(state.pose, carrot, geometry_);
+  const bool in_place = t.v_mps == 0.0 && t.omega_rps != 0.0;
+  if (!in_place || turn_radius_m_ <= 0.0) return t;
+  const int side = t.omega_rps > 0.0 ? 1 : -1;
+  if (ArcTurnClear(state.belief, state.pose, footprint_, side, turn_radius_m_)) {
+    return ArcTurnTwist(side, turn_radius_m_, geometry_);
+  }
+  const Vec2 to = carrot - state.pose.position();
+  const double off = std::abs(WrapAngle(std::atan2(to.y(), to.x()) - state.pose.theta));
+  if (off > kEitherWayRad &&
+      ArcTurnClear(state.belief, state.pose, footprint_, -side, turn_radius_m_)) {
+    return ArcTurnTwist(-side, turn_radius_m_, geometry_);
+  }
+  return t;
+}
 
 void MotorControlTask::Run(AgentState& state) {
   trail_.Record(state.pose.position());
@@ -62,7 +83,7 @@ void MotorControlTask::Run(AgentState& state) {
                : on_path ? CarrotPoint(state.pose.position(), state.path->knots, lookahead_m_)
                          : *b.goal;
     Twist t = reversing ? ReversePursuit(state.pose, *steer_to, geometry_)
-                        : SteerToCarrot(state.pose, *steer_to, geometry_);
+                        : SteerForward(state, *steer_to);
     intent = TwistToWheels(t, geometry_);
     if (have_last_turn_) {
       // Slew-limit the turn rate from the last command actually sent; forward speed is scaled

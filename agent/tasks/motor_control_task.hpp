@@ -3,7 +3,8 @@
 // a scripted policy's open-loop wheels; the random walk; the planner's path (the PathSource seam:
 // state.path); steering straight to the goal; else stop. Algorithm 2 then overrides near
 // obstacles (unless the decision turns it off). Also feeds the stuck detector and keeps the
-// turn-rate figures for telemetry. Path following is slew-limited in turn rate
+// turn-rate figures for telemetry. Turning round goes on an arc where the map leaves room for it
+// (reactive/turn_arc.hpp). Path following is slew-limited in turn rate
 // (control.turn_accel_rps2), so that a switch to a new best path does not jerk the robot;
 // Algorithm 2, the random walk and policies are not (they must react at once). Last, every
 // command but a policy's keeps the body's corners off known obstacles (reactive/body_guard.hpp).
@@ -29,11 +30,15 @@ class MotorControlTask : public Task {
   void Run(AgentState& state) override;
 
  private:
+  // The twist towards the carrot; a turn in place becomes an arc where the map leaves room.
+  Twist SteerForward(const AgentState& state, const Vec2& carrot) const;
+
   DriveGeometry geometry_;
   TriangleShape footprint_;
   double period_s_;
   double lookahead_m_;
   double max_turn_step_rps_;  // path following: largest turn-rate change per run
+  double turn_radius_m_;      // turning round on an arc; 0: in place
   StuckDetector stuck_;
   Trail trail_;
   TurnRoundWatch turn_round_;
