@@ -114,6 +114,7 @@ struct ControlConfig {
   double circle_radius_m = 1.0;  // --policy circle
   double turn_accel_rps2 = 40.0;
   double turn_radius_m = 0.12;  // turning round on an arc (reactive/turn_arc.hpp); 0: in place
+  double tight_turn_radius_m = 0.10;  // the arc tried where the first has no room; 0: none
   bool blocked_reflex = true;
 };
 

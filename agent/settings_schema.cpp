@@ -258,6 +258,10 @@ std::vector<Setting> MakeSchema() {
                    "path following: turning round (the carrot over 60 degrees off) goes on an "
                    "arc of this radius where the map leaves room for its sweep; 0 turns in place",
                    PE_FIELD(c.control.turn_radius_m)));
+  v.push_back(Real("control.tight_turn_radius_m", "m", Closed(0, 1), 0.10, "",
+                   "turning round: the arc tried where the turn_radius_m one has no room (a "
+                   "narrower sweep; still a circle over the stall metric's 0.18 m); 0: none",
+                   PE_FIELD(c.control.tight_turn_radius_m)));
   v.push_back(Flag("control.blocked_reflex", true,
                    "held in place while commanded to move: try escape motions",
                    PE_FIELD(c.control.blocked_reflex)));

@@ -37,6 +37,7 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
       lookahead_m_(config.control.lookahead_m),
       max_turn_step_rps_(config.control.turn_accel_rps2 * period_s),
       turn_radius_m_(config.control.turn_radius_m),
+      tight_turn_radius_m_(config.control.tight_turn_radius_m),
       stuck_(config.control.stuck_window_s, config.control.stuck_distance_m),
       trail_(kTrailSpacingM, kTrailPoints),
       turn_round_(kTurnedRoundRad, kTravelM),
@@ -46,16 +47,18 @@ MotorControlTask::MotorControlTask(const AgentConfig& config, double period_s)
 Twist MotorControlTask::SteerForward(const AgentState& state, const Vec2& carrot) const {
   const Twist t = SteerToCarrot(state.pose, carrot, geometry_);
   const bool in_place = t.v_mps == 0.0 && t.omega_rps != 0.0;
-  if (!in_place || turn_radius_m_ <= 0.0) return t;
+  if (!in_place) return t;
   const int side = t.omega_rps > 0.0 ? 1 : -1;
-  if (ArcTurnClear(state.belief, state.pose, footprint_, side, turn_radius_m_)) {
-    return ArcTurnTwist(side, turn_radius_m_, geometry_);
-  }
   const Vec2 to = carrot - state.pose.position();
   const double off = std::abs(WrapAngle(std::atan2(to.y(), to.x()) - state.pose.theta));
-  if (off > kEitherWayRad &&
-      ArcTurnClear(state.belief, state.pose, footprint_, -side, turn_radius_m_)) {
-    return ArcTurnTwist(-side, turn_radius_m_, geometry_);
+  for (const double r : {turn_radius_m_, tight_turn_radius_m_}) {
+    if (r <= 0.0) continue;
+    if (ArcTurnClear(state.belief, state.pose, footprint_, side, r)) {
+      return ArcTurnTwist(side, r, geometry_);
+    }
+    if (off > kEitherWayRad && ArcTurnClear(state.belief, state.pose, footprint_, -side, r)) {
+      return ArcTurnTwist(-side, r, geometry_);
+    }
   }
   return t;
 }

@@ -37,8 +37,9 @@ class MotorControlTask : public Task {
   TriangleShape footprint_;
   double period_s_;
   double lookahead_m_;
-  double max_turn_step_rps_;  // path following: largest turn-rate change per run
-  double turn_radius_m_;      // turning round on an arc; 0: in place
+  double max_turn_step_rps_;    // path following: largest turn-rate change per run
+  double turn_radius_m_;        // turning round on an arc; 0: in place
+  double tight_turn_radius_m_;  // the arc tried next where the first has no room; 0: none
   StuckDetector stuck_;
   Trail trail_;
   TurnRoundWatch turn_round_;

@@ -52,8 +52,7 @@ struct TurnRound {
   bool moved_while_turning = false;
 };
 
-TurnRound TurnRoundIn(const fake::TestWorld& w, AgentConfig c, double turn_radius_m) {
-  c.control.turn_radius_m = turn_radius_m;
+TurnRound TurnRoundIn(const fake::TestWorld& w, const AgentConfig& c) {
   const double period_s = 0.05;
   MotorControlTask task(c, period_s);
   const DriveGeometry g{c.footprint.base_m, c.max_wheel_speed_mps};
@@ -94,15 +93,37 @@ TurnRound TurnRoundIn(const fake::TestWorld& w, AgentConfig c, double turn_radiu
 TEST(MotorControl, TurnsRoundOnAnArcWithoutStallingWhereThereIsRoom) {
   const AgentConfig c = fake::TestConfig(Role::kPursuer, "pursuer");
   const fake::TestWorld open = fake::EmptyWorld(c);
-  const TurnRound arc = TurnRoundIn(open, c, c.control.turn_radius_m);
+  const TurnRound arc = TurnRoundIn(open, c);
   EXPECT_TRUE(arc.moved_while_turning);
   EXPECT_EQ(arc.stalled_s, 0.0);
   EXPECT_GT(std::abs(arc.final_heading_rad), 0.8 * kPi) << "it turned round onto the path";
   // Turning round on the spot stalls by the metric, so the test above can fail.
-  const TurnRound spin = TurnRoundIn(open, c, 0.0);
+  AgentConfig in_place = c;
+  in_place.control.turn_radius_m = 0.0;
+  in_place.control.tight_turn_radius_m = 0.0;
+  const TurnRound spin = TurnRoundIn(open, in_place);
   EXPECT_FALSE(spin.moved_while_turning);
   EXPECT_GT(spin.stalled_s, 0.5);
   EXPECT_GT(std::abs(spin.final_heading_rad), 0.8 * kPi);
+}
+
+// A corridor 0.7 m wide, the robot 0.45 m from its left wall and 0.25 m from its right one: the
+// 0.12 m arc has no room either way, the tighter 0.10 m one has room to the left.
+TEST(MotorControl, TakesTheTighterArcWhereOnlyItHasRoom) {
+  const AgentConfig c = fake::TestConfig(Role::kPursuer, "pursuer");
+  fake::TestWorld corridor = fake::EmptyWorld(c);
+  fake::FillBox(corridor.grid, {0.0, 3.45}, {3.0, 3.6});
+  fake::FillBox(corridor.grid, {0.0, 2.6}, {3.0, 2.75});
+  const Pose2 pose{2.0, 3.0, 0.0};
+  ASSERT_FALSE(ArcTurnClear(corridor.grid, pose, c.footprint, 1, c.control.turn_radius_m));
+  ASSERT_FALSE(ArcTurnClear(corridor.grid, pose, c.footprint, -1, c.control.turn_radius_m));
+  ASSERT_TRUE(ArcTurnClear(corridor.grid, pose, c.footprint, 1, c.control.tight_turn_radius_m));
+  AgentConfig no_tight = c;
+  no_tight.control.tight_turn_radius_m = 0.0;
+  const TurnRound tight = TurnRoundIn(corridor, c);
+  EXPECT_TRUE(tight.moved_while_turning);
+  EXPECT_EQ(tight.stalled_s, 0.0);
+  EXPECT_FALSE(TurnRoundIn(corridor, no_tight).moved_while_turning);
 }
 
 TEST(MotorControl, TurnsRoundOnTheSpotWhereTheArcWouldSweepAMappedWall) {
@@ -110,7 +131,7 @@ TEST(MotorControl, TurnsRoundOnTheSpotWhereTheArcWouldSweepAMappedWall) {
   fake::TestWorld corridor = fake::EmptyWorld(c);  // 0.64 m wide: room to spin, not to arc
   fake::FillBox(corridor.grid, {0.0, 3.32}, {3.0, 3.5});
   fake::FillBox(corridor.grid, {0.0, 2.5}, {3.0, 2.68});
-  const TurnRound t = TurnRoundIn(corridor, c, c.control.turn_radius_m);
+  const TurnRound t = TurnRoundIn(corridor, c);
   EXPECT_FALSE(t.moved_while_turning);
   EXPECT_GT(std::abs(t.final_heading_rad), 0.8 * kPi);
 }
