@@ -6,6 +6,12 @@
 //
 // Unknown cells are transparent: only kOccupied cells and the map's outside block a ray, so an
 // unexplored region looks the most visible and the pursuer explores it.
+//
+// The implementation, by job: visibility_field.cpp builds and updates VisibilityField's distance
+// field (and answers clearance queries), visibility_march.cpp marches rays on it (RayTable,
+// CastRay, Score, LineOfSight; scalar and AVX2), visibility_seeds.cpp places seeds (ReachableSet,
+// SeedCandidates) and visibility.cpp chooses among them (Algorithm 3: MaxVisibility,
+// MinVisibility).
 
 #include <cmath>
 #include <cstdint>
@@ -26,11 +32,8 @@ namespace pe::behaviour {
 // for many seeds use VisibilityField::Score, which gives the same numbers much faster.
 double VisibilityScore(const OccupancyGrid& belief, Vec2 p, int rays, double max_range_m);
 
-// Whether the field's marches may use the CPU's vector instructions (AVX2, on x86-64 CPUs that have
-// them; the same lengths bit for bit as the scalar march). On by default; for tests and
-// benchmarks. Returns the previous setting.
-bool SetVectorMarch(bool enabled);
-// True when this build and CPU have the vector march.
+// True when this build and CPU have the vector march (AVX2, on x86-64 CPUs that have it); a field
+// uses it where vector_march() allows.
 bool VectorMarchAvailable();
 
 // Per-direction constants of ray marching, computed once for a set of directions and shared by
@@ -97,6 +100,11 @@ class VisibilityField {
   std::uint64_t fingerprint() const { return fingerprint_; }
   // Bumped by every Build and by every Update or AddBlocked that changed something.
   std::uint64_t generation() const { return generation_; }
+  // Whether this field's marches may use the CPU's vector instructions where VectorMarchAvailable()
+  // (the same lengths bit for bit as the scalar march). On by default; off for tests and benchmarks
+  // of the scalar march. Build, Update and BuildFrom keep it; a copy has the original's.
+  bool vector_march() const { return vector_march_; }
+  void set_vector_march(bool enabled) { vector_march_ = enabled; }
   // True when the last change was local (a brushfire, not a Build); lowered() then holds every
   // cell whose distance it lowered (belief coordinates, with repeats), so that what was derived
   // from the previous generation can be brought up to date instead of redone.
@@ -173,13 +181,15 @@ class VisibilityField {
   double res_m_ = 1.0;
   Vec2 origin_ = Vec2::Zero();
   std::vector<float> dist_;
-  std::vector<std::uint8_t> step_;  // padded; safe ray-marching step codes (see visibility.cpp)
+  // Padded; safe ray-marching step codes (see visibility_step_codes.hpp).
+  std::vector<std::uint8_t> step_;
   // Near fields: distances are clamped at the cap this clearance needs [m]; 0: the full cap.
   double near_clearance_m_ = 0.0;
   float cap_cells_ = 0.0f;  // set by Build and BuildFrom
   std::uint64_t fingerprint_ = 0;
   std::uint64_t generation_ = 0;
   bool last_change_local_ = false;
+  bool vector_march_ = true;
   std::uint64_t previous_fingerprint_ = 0;
   std::vector<CellIndex> lowered_;
 };

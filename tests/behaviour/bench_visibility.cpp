@@ -118,8 +118,9 @@ void BM_ScoreSeeds(benchmark::State& state) {
 }
 BENCHMARK(BM_ScoreSeeds)->Unit(benchmark::kMillisecond);
 
-void BM_MaxVisibility(benchmark::State& state) {
-  const VisibilityField field(g_map);
+void MaxVisibilityWith(benchmark::State& state, bool vector_march) {
+  VisibilityField field(g_map);
+  field.set_vector_march(vector_march);
   const SeedSettings s = Settings();
   const ReachableSet reach(field, Start(field), s.passage_clearance_m, s.start_radius_m);
   const SeedCandidates cands(field, reach, s.seed_clearance_m);
@@ -127,13 +128,11 @@ void BM_MaxVisibility(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(MaxVisibility(field, cands, s, rng));
   AddContext(state);
 }
+
+void BM_MaxVisibility(benchmark::State& state) { MaxVisibilityWith(state, true); }
 BENCHMARK(BM_MaxVisibility)->Unit(benchmark::kMillisecond);
 
-void BM_MaxVisibilityScalar(benchmark::State& state) {
-  const bool was = SetVectorMarch(false);
-  BM_MaxVisibility(state);
-  SetVectorMarch(was);
-}
+void BM_MaxVisibilityScalar(benchmark::State& state) { MaxVisibilityWith(state, false); }
 BENCHMARK(BM_MaxVisibilityScalar)->Unit(benchmark::kMillisecond);
 
 void BM_FieldBuild(benchmark::State& state) {

@@ -572,7 +572,7 @@ TEST(VisibilityTest, AFieldAssignedFromAnotherMapIsNotTakenForTheCachedOne) {
 // one-ray march, no vector code, no pruning), the best kept with the first-drawn tie rule. The
 // fast path (pruned, reordered, vectorised where the CPU has it) must choose the same seed with
 // the same score, bit for bit, on random beliefs (with unknown regions) and robot poses.
-void ExpectTheReferenceChoice(std::uint64_t last_seed) {
+void ExpectTheReferenceChoice(std::uint64_t last_seed, bool vector_march) {
   const SeedSettings settings;
   const std::vector<Vec2> dirs = RayDirections(settings.rays);
   const auto reference_score = [&](const VisibilityField& field, const Vec2& p) {
@@ -583,7 +583,8 @@ void ExpectTheReferenceChoice(std::uint64_t last_seed) {
   int chosen = 0;
   for (std::uint64_t seed = 1; seed <= last_seed; ++seed) {
     const OccupancyGrid g = RandomField(300, seed);
-    const VisibilityField field(g);
+    VisibilityField field(g);
+    field.set_vector_march(vector_march);
     std::mt19937_64 pose_rng(seed);
     std::uniform_real_distribution<double> coord(0.0, 300 * kIn);
     const Vec2 robot(coord(pose_rng), coord(pose_rng));
@@ -616,13 +617,44 @@ void ExpectTheReferenceChoice(std::uint64_t last_seed) {
   EXPECT_GE(chosen, static_cast<int>(last_seed / 2));
 }
 
-TEST(VisibilityTest, FastSeedChoiceEqualsAPlainReference) { ExpectTheReferenceChoice(100); }
+TEST(VisibilityTest, FastSeedChoiceEqualsAPlainReference) {
+  ExpectTheReferenceChoice(100, /*vector_march=*/true);
+}
 
 // The same with the scalar march (what CPUs without the vector march run).
 TEST(VisibilityTest, ScalarSeedChoiceEqualsAPlainReference) {
-  const bool was = SetVectorMarch(false);
-  ExpectTheReferenceChoice(30);
-  SetVectorMarch(was);
+  ExpectTheReferenceChoice(30, /*vector_march=*/false);
+}
+
+// The vector march is a setting of each field, on by default: setting it on one field leaves the
+// others alone, rebuilding keeps it, a near field built from a full one keeps its own, and it
+// changes no length.
+TEST(VisibilityTest, VectorMarchIsAFieldSetting) {
+  const OccupancyGrid g = RandomField(120, 3);
+  VisibilityField vector(g);
+  VisibilityField scalar(g);
+  scalar.set_vector_march(false);
+  EXPECT_TRUE(vector.vector_march());
+  EXPECT_FALSE(scalar.vector_march());
+  scalar.Build(g);
+  EXPECT_FALSE(scalar.vector_march());
+  VisibilityField near = VisibilityField::Near(0.3);
+  EXPECT_TRUE(near.vector_march());
+  near.BuildFrom(scalar);
+  EXPECT_TRUE(near.vector_march());
+  near.set_vector_march(false);
+  near.BuildFrom(vector);
+  EXPECT_FALSE(near.vector_march());
+  const RayTable table(RayDirections(180));
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> coord(0.0, 120 * kIn);
+  std::vector<double> a(table.size()), b(table.size());
+  for (int k = 0; k < 20; ++k) {
+    const Vec2 p(coord(rng), coord(rng));
+    vector.CastRays(p, table, 2.0, a);
+    scalar.CastRays(p, table, 2.0, b);
+    for (std::size_t i = 0; i < table.size(); ++i) ASSERT_EQ(a[i], b[i]) << "ray " << i;
+  }
 }
 
 // Many rays at once (the vectorised march where the CPU has it) give each ray's single-ray length
