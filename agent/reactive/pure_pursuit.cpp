@@ -54,11 +54,16 @@ Twist PurePursuit(const Pose2& pose, const std::vector<Vec2>& knots, double look
   return SteerToCarrot(pose, CarrotPoint(pose.position(), knots, lookahead_m), g);
 }
 
+double BearingOff(const Pose2& pose, const Vec2& point) {
+  const Vec2 to = point - pose.position();
+  return WrapAngle(std::atan2(to.y(), to.x()) - pose.theta);
+}
+
 Twist SteerToCarrot(const Pose2& pose, const Vec2& carrot, const DriveGeometry& g) {
   const Vec2 to = carrot - pose.position();
   const double dist = to.norm();
   if (dist < 1e-6) return {};
-  const double alpha = WrapAngle(std::atan2(to.y(), to.x()) - pose.theta);
+  const double alpha = BearingOff(pose, carrot);
   const double w_max = MaxTurnRate(g);
   if (std::abs(alpha) > kTurnInPlaceRad) return {0.0, std::clamp(kSpinGain * alpha, -w_max, w_max)};
   const double v = g.max_wheel_speed_mps;

@@ -14,6 +14,9 @@ namespace pe::agent {
 // The carrot on the polyline pose -> knots[0] -> ... (the last knot when the path is shorter).
 Vec2 CarrotPoint(const Vec2& position, const std::vector<Vec2>& knots, double lookahead_m);
 
+// The point's bearing off the heading [rad], in [-pi, pi].
+double BearingOff(const Pose2& pose, const Vec2& point);
+
 // Twist towards a carrot already found: the arc through it at full speed, or a turn in place
 // when it is more than 60 degrees off the heading; zero at the carrot.
 Twist SteerToCarrot(const Pose2& pose, const Vec2& carrot, const DriveGeometry& geometry);

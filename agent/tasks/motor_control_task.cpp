@@ -49,8 +49,7 @@ Twist MotorControlTask::SteerForward(const AgentState& state, const Vec2& carrot
   const bool in_place = t.v_mps == 0.0 && t.omega_rps != 0.0;
   if (!in_place) return t;
   const int side = t.omega_rps > 0.0 ? 1 : -1;
-  const Vec2 to = carrot - state.pose.position();
-  const double off = std::abs(WrapAngle(std::atan2(to.y(), to.x()) - state.pose.theta));
+  const double off = std::abs(BearingOff(state.pose, carrot));
   for (const double r : {turn_radius_m_, tight_turn_radius_m_}) {
     if (r <= 0.0) continue;
     if (ArcTurnClear(state.belief, state.pose, footprint_, side, r)) {

@@ -6,7 +6,7 @@ pe_add_gtest(test_agent
   scheduler_test.cpp obstacle_avoidance_test.cpp body_guard_test.cpp blocked_reflex_test.cpp sensing_mapping_test.cpp motor_control_test.cpp
   turn_round_watch_test.cpp turn_arc_test.cpp
   config_test.cpp settings_schema_test.cpp firmware_test.cpp layering_test.cpp
-  LIBS pe_agent_test_world pe_test_support)
+  LIBS pe_agent_test_world pe_test_support pe_simcore)  # pe_simcore: the plant for closed-loop tests
 
 pe_add_gtest(test_agent_wiring wiring_test.cpp
   LIBS pe_agent_test_world pe_agent_parts pe_test_support nlohmann_json::nlohmann_json)

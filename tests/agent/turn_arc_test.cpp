@@ -9,6 +9,7 @@
 #include "common/geometry.hpp"
 #include "common/grid.hpp"
 #include "common/stall_meter.hpp"
+#include "simulator/kinematics.hpp"
 #include "test_world.hpp"
 
 namespace pe::agent {
@@ -45,7 +46,8 @@ TEST(TurnArc, ClearOnlyWhereTheSweepHoldsNoKnownObstacle) {
 }
 
 // The robot drives along +x for 1 s, then the path turns round behind it (a dead end ahead).
-// Motor control runs in closed loop on the exact kinematics, the pose fed to #14's stall meter.
+// Motor control runs in closed loop on the simulator's kinematics, the pose fed to #14's stall
+// meter.
 struct TurnRound {
   double stalled_s = 0.0;
   double final_heading_rad = 0.0;
@@ -74,16 +76,10 @@ TurnRound TurnRoundIn(const fake::TestWorld& w, const AgentConfig& c) {
         t.v_mps > 0.1) {
       out.moved_while_turning = true;
     }
-    const double dth = t.omega_rps * period_s;
-    if (std::abs(dth) < 1e-12) {
-      s.pose.x += t.v_mps * period_s * std::cos(s.pose.theta);
-      s.pose.y += t.v_mps * period_s * std::sin(s.pose.theta);
-    } else {
-      const double r = t.v_mps / t.omega_rps;
-      s.pose.x += r * (std::sin(s.pose.theta + dth) - std::sin(s.pose.theta));
-      s.pose.y -= r * (std::cos(s.pose.theta + dth) - std::cos(s.pose.theta));
-    }
-    s.pose.theta = WrapAngle(s.pose.theta + dth);
+    // The simulator's own plant: saturated wheels, exact arcs.
+    s.pose = sim::IntegrateDiffDrive(
+        s.pose, sim::Saturate({s.wheels.left, s.wheels.right}, c.max_wheel_speed_mps),
+        c.footprint.base_m, period_s);
   }
   out.stalled_s = meter.stalled_s();
   out.final_heading_rad = s.pose.theta;
