@@ -38,11 +38,9 @@ std::optional<VisibilityChoice> BestOf(const VisibilityField& field, std::span<c
                                        const SeedSettings& settings, bool maximise,
                                        const SeedBonus& bonus = {}) {
   if (seeds.empty()) return std::nullopt;
-  // The directions of the last ray count (the same for every choice of an agent).
-  thread_local RayTable table;
-  if (table.size() != static_cast<std::size_t>(settings.rays)) {
-    table = RayTable(RayDirections(settings.rays));
-  }
+  // Built per choice: a few microseconds against the scoring's milliseconds, and no state hidden
+  // between calls (a thread_local cache did this before).
+  const RayTable table(RayDirections(settings.rays));
   std::vector<std::pair<double, std::size_t>> order;
   order.reserve(seeds.size());
   for (std::size_t i = 0; i < seeds.size(); ++i) {
