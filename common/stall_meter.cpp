@@ -2,8 +2,15 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 
 namespace pe {
+namespace {
+
+// A window over which the heading turned this much turned the robot round.
+constexpr double kTurningRoundRad = 2.0 * kPi / 3.0;
+
+}  // namespace
 
 StallMeter::StallMeter(double top_speed_mps, double window_s, double min_share)
     : window_s_(window_s), min_distance_m_(min_share * top_speed_mps * window_s) {
@@ -11,6 +18,17 @@ StallMeter::StallMeter(double top_speed_mps, double window_s, double min_share)
 }
 
 void StallMeter::Add(double t_s, const Vec2& position, bool holding) {
+  AddSample(t_s, position, heading_rad_, holding);
+}
+
+void StallMeter::Add(double t_s, const Pose2& pose, bool holding) {
+  if (have_heading_) heading_rad_ += WrapAngle(pose.theta - last_theta_rad_);
+  have_heading_ = true;
+  last_theta_rad_ = pose.theta;
+  AddSample(t_s, pose.position(), heading_rad_, holding);
+}
+
+void StallMeter::AddSample(double t_s, const Vec2& position, double heading_rad, bool holding) {
   if (!started_) {
     started_ = true;
     first_t_s_ = t_s;
@@ -18,7 +36,7 @@ void StallMeter::Add(double t_s, const Vec2& position, bool holding) {
   assert(t_s >= last_t_s_);
   last_t_s_ = t_s;
   if (holding) last_hold_s_ = t_s;
-  history_.push_back({t_s, position});
+  history_.push_back({t_s, position, heading_rad});
   stalled_now_ = false;
   // The reference is the newest sample at least one window old.
   while (history_.size() >= 2 && t_s - history_[1].t_s >= window_s_ - 1e-9) history_.pop_front();
@@ -28,7 +46,9 @@ void StallMeter::Add(double t_s, const Vec2& position, bool holding) {
   if ((position - ref.position).norm() >= min_distance_m_) return;
   stalled_now_ = true;
   const double from = std::max(ref.t_s, covered_until_s_);
-  stalled_s_ += std::max(0.0, t_s - from);
+  const double added = std::max(0.0, t_s - from);
+  stalled_s_ += added;
+  if (std::abs(heading_rad - ref.heading_rad) >= kTurningRoundRad) stalled_turning_s_ += added;
   covered_until_s_ = t_s;
 }
 

@@ -45,6 +45,34 @@ TEST(StallMeter, AShortStopInsideMotionCountsTheWindowsThatSeeIt) {
   EXPECT_LT(m.stalled_s(), 2.5);
 }
 
+TEST(StallMeter, TurningRoundWhereItStandsIsToldApartFromBeingHeld) {
+  // Drive east at top speed for 2 s, turn round on the spot in 0.6 s, drive back west for 2 s.
+  StallMeter turn(1.0);
+  double x = 0.0, theta = 0.0;
+  for (int k = 0; k <= 92; ++k) {
+    const double t = k * kTickS;
+    if (k > 0 && t <= 2.0 + 1e-9) x += kTickS;
+    if (t > 2.0 + 1e-9 && t <= 2.6 + 1e-9) theta = WrapAngle(theta + kPi * kTickS / 0.6);
+    if (t > 2.6 + 1e-9) x -= kTickS;
+    turn.Add(t, Pose2{x, 0.0, theta});
+  }
+  // About 1.2 s stalled (the windows whose travel out and back nearly cancel), most of it by
+  // windows that turned the robot round.
+  EXPECT_GT(turn.stalled_s(), 1.0);
+  EXPECT_LT(turn.stalled_s(), 1.4);
+  EXPECT_GT(turn.stalled_turning_s(), 0.8 * turn.stalled_s());
+  EXPECT_LE(turn.stalled_turning_s(), turn.stalled_s());
+  // Held still for the same time, heading unchanged: stalled, none of it turning round.
+  StallMeter held(1.0);
+  for (int k = 0; k <= 92; ++k) held.Add(k * kTickS, Pose2{1.0, 1.0, 0.3});
+  EXPECT_GT(held.stalled_s(), 3.0);
+  EXPECT_DOUBLE_EQ(held.stalled_turning_s(), 0.0);
+  // Fed positions only, nothing is put down to turning.
+  StallMeter positions(1.0);
+  for (int k = 0; k <= 40; ++k) positions.Add(k * kTickS, Vec2(1.0, 1.0));
+  EXPECT_DOUBLE_EQ(positions.stalled_turning_s(), 0.0);
+}
+
 TEST(StallMeter, ADeclaredHoldIsNotAStall) {
   StallMeter m(1.0);
   for (int k = 0; k <= 100; ++k) m.Add(k * kTickS, Vec2(3.0, 3.0), /*holding=*/true);

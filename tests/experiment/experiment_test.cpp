@@ -65,12 +65,14 @@ void CheckShape(const std::string& one) {
           "pursuer_evader_distance_in", "pursuer_first_sighting_s", "evader_first_sighting_s",
           "pursuer_mean_prediction_error_in", "ticks", "pursuer_stalled_s", "evader_stalled_s",
           "pursuer_blocked_ticks", "evader_blocked_ticks", "pursuer_stuck_firings",
-          "evader_stuck_firings"}) {
+          "evader_stuck_firings", "pursuer_stalled_turning_s", "evader_stalled_turning_s"}) {
       EXPECT_TRUE(r.count(key)) << key;
     }
     // The navigation figures come from ground truth: one row a tick, stalls within the episode.
     EXPECT_NEAR(std::stod(r.at("ticks")) * 0.05, std::stod(r.at("sim_time_s")), 0.06);
     EXPECT_LE(std::stod(r.at("pursuer_stalled_s")), std::stod(r.at("sim_time_s")));
+    EXPECT_GE(std::stod(r.at("pursuer_stalled_turning_s")), 0.0);
+    EXPECT_LE(std::stod(r.at("pursuer_stalled_turning_s")), std::stod(r.at("pursuer_stalled_s")));
     EXPECT_LE(std::stoi(r.at("evader_blocked_ticks")), std::stoi(r.at("ticks")));
     EXPECT_NE(r.at("outcome"), "failed") << r.at("reason");
     EXPECT_NE(r.at("outcome"), "aborted") << r.at("reason");
@@ -79,7 +81,8 @@ void CheckShape(const std::string& one) {
     for (const auto& [k, v] : r) {
       // Mode columns are pursuer_<mode>_s; the sighting time and the stall figure are not modes.
       if (k.rfind("pursuer_", 0) == 0 && k.size() > 2 && k.substr(k.size() - 2) == "_s" &&
-          k != "pursuer_first_sighting_s" && k != "pursuer_stalled_s" && !v.empty()) {
+          k != "pursuer_first_sighting_s" && k != "pursuer_stalled_s" &&
+          k != "pursuer_stalled_turning_s" && !v.empty()) {
         pursuer_s += std::stod(v);
       }
     }

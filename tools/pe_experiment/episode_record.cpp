@@ -61,13 +61,15 @@ void ReadTruthCsv(const std::string& path, const std::string& pursuer_id,
     if (header[i] == evader_id + "_blocked") eb = i;
   }
   if (t_col < 0 || px < 0 || ex < 0) return;
-  const int last_col = std::max({px + 1, ex + 1, pb, eb});
+  const int last_col = std::max({px + 2, ex + 2, pb, eb});
   while (std::getline(in, line)) {
     const std::vector<std::string> c = SplitCsv(line);
     if (static_cast<int>(c.size()) <= last_col) continue;
     const double t = std::stod(c[t_col]);
-    record.pursuer_path.push_back({t, Vec2(std::stod(c[px]), std::stod(c[px + 1]))});
-    record.evader_path.push_back({t, Vec2(std::stod(c[ex]), std::stod(c[ex + 1]))});
+    record.pursuer_path.push_back(
+        {t, Vec2(std::stod(c[px]), std::stod(c[px + 1])), std::stod(c[px + 2])});
+    record.evader_path.push_back(
+        {t, Vec2(std::stod(c[ex]), std::stod(c[ex + 1])), std::stod(c[ex + 2])});
     if (pb >= 0) record.pursuer_blocked.push_back(c[pb] == "1");
     if (eb >= 0) record.evader_blocked.push_back(c[eb] == "1");
   }
@@ -90,11 +92,13 @@ MotionFigures Motion(const std::vector<TimedPoint>& path, const std::vector<bool
   StallMeter meter(top_speed_mps);
   // Row 0 is the start pose (tick -1); the ticks follow.
   for (std::size_t i = 1; i < path.size(); ++i) {
-    meter.Add(path[i].t_s, path[i].p, InHold(account.holds_s, path[i].t_s));
+    meter.Add(path[i].t_s, Pose2{path[i].p.x(), path[i].p.y(), path[i].theta_rad},
+              InHold(account.holds_s, path[i].t_s));
     ++m.ticks;
     if (i < blocked.size() && blocked[i]) ++m.blocked_ticks;
   }
   m.stalled_s = meter.stalled_s();
+  m.stalled_turning_s = meter.stalled_turning_s();
   return m;
 }
 

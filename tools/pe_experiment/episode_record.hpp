@@ -16,6 +16,7 @@ namespace pe::experiment {
 struct TimedPoint {
   double t_s = 0.0;
   Vec2 p = Vec2::Zero();
+  double theta_rad = 0.0;  // heading (truth paths; not journaled)
 };
 
 struct AgentAccount {
@@ -35,6 +36,7 @@ struct AgentAccount {
 // holds left out), ticks whose last substep was refused, and ticks seen.
 struct MotionFigures {
   double stalled_s = 0.0;
+  double stalled_turning_s = 0.0;  // of which windows that turned the robot round (120 deg+)
   int blocked_ticks = 0;
   int ticks = 0;
 };

@@ -73,11 +73,17 @@ AgentAccount AccountFrom(const json& j) {
 }
 
 json MotionJson(const MotionFigures& m) {
-  return {{"stalled_s", Num(m.stalled_s)}, {"blocked_ticks", m.blocked_ticks}, {"ticks", m.ticks}};
+  return {{"stalled_s", Num(m.stalled_s)},
+          {"stalled_turning_s", Num(m.stalled_turning_s)},
+          {"blocked_ticks", m.blocked_ticks},
+          {"ticks", m.ticks}};
 }
 MotionFigures MotionFrom(const json& j) {
   MotionFigures m;
   m.stalled_s = Num(j.at("stalled_s"));
+  // Journals written before the split have no such figure: unknown.
+  m.stalled_turning_s = j.contains("stalled_turning_s") ? Num(j.at("stalled_turning_s"))
+                                                        : std::numeric_limits<double>::quiet_NaN();
   m.blocked_ticks = j.at("blocked_ticks").get<int>();
   m.ticks = j.at("ticks").get<int>();
   return m;

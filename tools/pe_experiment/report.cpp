@@ -179,7 +179,8 @@ void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::stri
   for (const auto& m : evader_modes) out << ",evader_" << m << "_s";
   out << ",pursuer_first_sighting_s,evader_first_sighting_s,pursuer_mean_prediction_error_in,"
          "ticks,pursuer_stalled_s,evader_stalled_s,pursuer_blocked_ticks,evader_blocked_ticks,"
-         "pursuer_stuck_firings,evader_stuck_firings,reason\n";
+         "pursuer_stuck_firings,evader_stuck_firings,pursuer_stalled_turning_s,"
+         "evader_stalled_turning_s,reason\n";
   for (const EpisodeRecord& r : records) {
     out << r.scenario << "," << r.seed << "," << r.outcome << "," << Num(r.sim_time_s) << ","
         << Num(r.evader_goal_distance_in) << "," << Num(r.pursuer_evader_distance_in);
@@ -199,7 +200,9 @@ void WriteEpisodesCsv(const std::vector<EpisodeRecord>& records, const std::stri
         << Num(r.MeanPredictionErrorIn()) << "," << r.pursuer_motion.ticks << ","
         << Num(r.pursuer_motion.stalled_s) << "," << Num(r.evader_motion.stalled_s) << ","
         << r.pursuer_motion.blocked_ticks << "," << r.evader_motion.blocked_ticks << ","
-        << r.pursuer.stuck_firings << "," << r.evader.stuck_firings << "," << reason << "\n";
+        << r.pursuer.stuck_firings << "," << r.evader.stuck_firings << ","
+        << Num(r.pursuer_motion.stalled_turning_s) << "," << Num(r.evader_motion.stalled_turning_s)
+        << "," << reason << "\n";
   }
 }
 
