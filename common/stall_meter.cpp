@@ -18,14 +18,16 @@ StallMeter::StallMeter(double top_speed_mps, double window_s, double min_share)
 }
 
 void StallMeter::Add(double t_s, const Vec2& position, bool holding) {
-  AddSample(t_s, position, heading_rad_, holding);
+  AddSample(t_s, position, history_.empty() ? 0.0 : history_.back().heading_rad, holding);
 }
 
 void StallMeter::Add(double t_s, const Pose2& pose, bool holding) {
-  if (have_heading_) heading_rad_ += WrapAngle(pose.theta - last_theta_rad_);
-  have_heading_ = true;
-  last_theta_rad_ = pose.theta;
-  AddSample(t_s, pose.position(), heading_rad_, holding);
+  // Unwrapped: the last sample's heading plus the turn since (the wrap drops the whole turns).
+  const double heading_rad =
+      history_.empty()
+          ? pose.theta
+          : history_.back().heading_rad + WrapAngle(pose.theta - history_.back().heading_rad);
+  AddSample(t_s, pose.position(), heading_rad, holding);
 }
 
 void StallMeter::AddSample(double t_s, const Vec2& position, double heading_rad, bool holding) {

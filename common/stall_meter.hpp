@@ -37,7 +37,7 @@ class StallMeter {
   struct Sample {
     double t_s;
     Vec2 position;
-    double heading_rad;  // unwrapped: the sum of the turns since the first sample
+    double heading_rad;  // unwrapped: the first heading plus the turns since
   };
   void AddSample(double t_s, const Vec2& position, double heading_rad, bool holding);
   double window_s_;
@@ -47,9 +47,6 @@ class StallMeter {
   double covered_until_s_ = -1e300;  // stalled time is counted up to here
   double stalled_s_ = 0.0;
   double stalled_turning_s_ = 0.0;
-  double heading_rad_ = 0.0;  // unwrapped
-  bool have_heading_ = false;
-  double last_theta_rad_ = 0.0;
   double first_t_s_ = 0.0;
   double last_t_s_ = 0.0;
   bool started_ = false;
